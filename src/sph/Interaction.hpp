@@ -29,6 +29,17 @@ struct InteractionParameters {
     DensityDiffusionModel diffusionModel = DensityDiffusionModel::none;
 };
 
+// The pair's corrected kernel gradient (sph/KernelCorrection.hpp): (L_i + L_j) / 2 grad_i W_ij
+// between fluid particles, antisymmetric as grad_i W_ij is; against a wall, which has no L of
+// its own, the fluid particle's.
+template <int Dim>
+Eigen::Matrix<double, Dim, 1> correctedGradient(const Eigen::Matrix<double, Dim, Dim>* correction,
+                                                const std::uint8_t* isFluid, std::size_t i, std::uint32_t j,
+                                                const Eigen::Matrix<double, Dim, 1>& gradW) {
+    if (isFluid[i] && isFluid[j]) return 0.5 * ((correction[i] + correction[j]) * gradW);
+    return (isFluid[i] ? correction[i] : correction[j]) * gradW;
+}
+
 // Separate density and force sweeps, because every integrator (Solver.cpp) advances the
 // density with the newest velocity before the pressure is needed:
 //
@@ -91,10 +102,15 @@ struct InteractionParameters {
 // How wall particles get their density: WallDensity (sph/WallDensity.hpp). The diffusion
 // term of each model and the pairs it takes: sph/DensityDiffusion.hpp; `inputs` carries
 // what antuono (the gradient pre-pass) and fourtakas (equation of state, gravity) need.
-template <int Dim, DensityDiffusionModel Diffusion, WallDensity Walls = WallDensity::continuity>
+// `correction`: with Corrected, L_i of every particle (sph/KernelCorrection.hpp): the
+// continuity term takes the same corrected gradient as the pressure term of `accelerations`,
+// so that the pressure's work in the momentum equation and the compression's in the
+// continuity equation cancel pair by pair (the energy balance of the plain scheme).
+template <int Dim, DensityDiffusionModel Diffusion, WallDensity Walls = WallDensity::continuity, bool Corrected = false>
 void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                   const InteractionParameters& parameters,
-                  const DensityDiffusionInputs<Dim>& inputs = {}) {
+                  const DensityDiffusionInputs<Dim>& inputs = {},
+                  const Eigen::Matrix<double, Dim, Dim>* correction = nullptr) {
     using Vector = Eigen::Matrix<double, Dim, 1>;
     // The diffusion term only exists for a model: `none` instantiates no diffusion code.
     struct NoDiffusion {};
@@ -123,7 +139,11 @@ void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
     // (DensityDiffusionTerm::antisymmetric).
     const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
         const Vector rij = position[i] - position[j];
-        const double uDotGradW = (velocity[i] - velocity[j]).dot(rij * F);
+        double uDotGradW;
+        if constexpr (Corrected)
+            uDotGradW = (velocity[i] - velocity[j]).dot(correctedGradient(correction, isFluid, i, j, Vector(rij * F)));
+        else
+            uDotGradW = (velocity[i] - velocity[j]).dot(rij * F);
         PairTerms<double> terms{mass[j] * uDotGradW, mass[i] * uDotGradW};
         if constexpr (Diffusion != DensityDiffusionModel::none) {
             if (diffusesWith<Walls>(isFluid[i] != 0, isFluid[j] != 0)) {
@@ -149,11 +169,14 @@ struct MotionBounds {
 // `bodyAcceleration`: gravity plus the constant body force (constant/bodyForce).
 // `wallVelocity`: per particle, the velocity of a wall particle in the laminar term (read for
 // wall neighbours only); nullptr: the particles' own velocity (dynamic walls).
-template <int Dim, bool ArtificialViscosity, bool LaminarViscosity = false>
+// `correction`: with Corrected, L_i of every particle (sph/KernelCorrection.hpp), applied to
+// the pressure term as (L_i + L_j) / 2 grad_i W_ij (L_i alone against a wall).
+template <int Dim, bool ArtificialViscosity, bool LaminarViscosity = false, bool Corrected = false>
 MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                            const InteractionParameters& parameters,
                            const Eigen::Matrix<double, Dim, 1>& bodyAcceleration,
-                           const Eigen::Matrix<double, Dim, 1>* wallVelocity = nullptr) {
+                           const Eigen::Matrix<double, Dim, 1>* wallVelocity = nullptr,
+                           const Eigen::Matrix<double, Dim, Dim>* correction = nullptr) {
     using Vector = Eigen::Matrix<double, Dim, 1>;
     [[maybe_unused]] const double nu = parameters.nu;
     [[maybe_unused]] const double eta2 = 0.01 * parameters.h * parameters.h;
@@ -206,6 +229,12 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
         const double termI = fluidI && !fluidJ ? particleI.wallPressureTerm : particleI.pressureTerm;
         const double termJ = fluidJ && !fluidI ? particleJ.wallPressureTerm : particleJ.pressureTerm;
         double factor = termI + termJ;
+        PairTerms<Vector> sums;
+        if constexpr (Corrected) {
+            const Vector correctedGradW = correctedGradient(correction, isFluid, i, j, gradW);
+            sums = {-(mass[j] * factor) * correctedGradW, (mass[i] * factor) * correctedGradW};
+            factor = 0;
+        }
         if constexpr (ArtificialViscosity) {
             // One division: mu_ij / rho_ij = h u.r / ((r^2 + 0.01 h^2) (rho_i + rho_j) / 2).
             const double uDotR = (velocity[i] - velocity[j]).dot(rij);
@@ -213,7 +242,12 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
                 factor -= viscosityFactor * uDotR /
                           ((rij.squaredNorm() + eta2) * (0.5 * (density[i] + density[j])));
         }
-        PairTerms<Vector> sums{-(mass[j] * factor) * gradW, (mass[i] * factor) * gradW};
+        if constexpr (Corrected) {
+            sums.toI -= (mass[j] * factor) * gradW;
+            sums.toJ += (mass[i] * factor) * gradW;
+        } else {
+            sums = {-(mass[j] * factor) * gradW, (mass[i] * factor) * gradW};
+        }
         if constexpr (LaminarViscosity) {
             // u_j of a wall particle: the velocity it shows the viscous term.
             const Vector ui = fluidI ? velocity[i] : viscousWallVelocity[i];

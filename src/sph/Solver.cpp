@@ -15,6 +15,7 @@
 #include "sph/CaseState.hpp"
 #include "sph/GeneralizedWall.hpp"
 #include "sph/Interaction.hpp"
+#include "sph/KernelCorrection.hpp"
 #include "sph/Kernels.hpp"
 #include "sph/ParticleShifting.hpp"
 #include "sph/SoundSpeed.hpp"
@@ -101,6 +102,7 @@ public:
           summationDensity_(settings.scheme.density == "summation"),
           laminarViscosity_(settings.scheme.viscosity == "laminar"),
           shifting_(settings.scheme.shifting == "sun"),
+          correctedPressureGradient_(settings.scheme.pressureGradientCorrection == "kernelGradient"),
           movingWalls_(boundaries.anyMotion()),
           acceleratingWalls_(std::any_of(boundaries.motions.begin(), boundaries.motions.end(), [](const WallMotion& m) {
               return m.type == WallMotionType::oscillating || m.type == WallMotionType::table ||
@@ -196,6 +198,8 @@ public:
                  << (settings.scheme.shiftingFreeSurface
                          ? "; free surface by Marrone et al. 2010's lambda, tangential shifts at and near it)"
                          : "; no free-surface treatment (freeSurface no): for periodic or confined flows)");
+        if (correctedPressureGradient_)
+            log_ << ";  pressure gradient: kernel-gradient correction (Bonet & Lok 1999; L_i blended to I at a free surface)";
         log_ << ";  density diffusion: " << settings.scheme.densityDiffusion;
         if (parameters_.diffusionDelta > 0) log_ << " (delta " << parameters_.diffusionDelta << ")";
         log_ << ";  integrator: " << settings.scheme.integrator << "\n"
@@ -358,11 +362,20 @@ private:
         // exchange nothing; ghosts get no row.
         neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                           gradientWeight(kernel_), realCount_, PairStorage::once);
+        ++neighbourBuilds_;
         // The surface-tension and adhesion sweeps gather from a list of both sides of every
         // pair (doc/design-decisions.md): built only when one of them is on.
         if (surface_.active())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                                        gradientWeight(kernel_), realCount_, PairStorage::bothSides);
+    }
+
+    // L_i of the kernel-gradient correction (sph/KernelCorrection.hpp) for the current list,
+    // positions and densities.
+    void updateGradientCorrection() {
+        kernelGradientCorrections(particles_, neighbours_, gradientCorrection_);
+        if (halo_.active()) halo_.refresh(gradientCorrection_);
+        gradientCorrectionList_ = neighbourBuilds_;
     }
 
     // The ghosts' copies of the values the sweeps read, after their sources changed.
@@ -395,12 +408,22 @@ private:
             if (halo_.active()) halo_.refresh(densityGradient_);
             diffusion.densityGradient = densityGradient_.data();
         }
+        // The kernel-gradient correction of these positions: that of the last force sweep when
+        // the list has not changed since (the first density sweep of a symplectic step), else
+        // computed from the densities before this step's update.
+        if (correctedPressureGradient_ && gradientCorrectionList_ != neighbourBuilds_) updateGradientCorrection();
         visitDensityDiffusion(parameters_.diffusionModel, [&](auto model) {
             constexpr DensityDiffusionModel Model = decltype(model)::value;
+            const auto sweep = [&]<WallDensity Walls, bool Corrected>() {
+                densityRates<Dim, Model, Walls, Corrected>(particles_, neighbours_, parameters_, diffusion,
+                                                           gradientCorrection_.data());
+            };
             if (generalizedWall_)
-                densityRates<Dim, Model, WallDensity::extrapolated>(particles_, neighbours_, parameters_, diffusion);
+                correctedPressureGradient_ ? sweep.template operator()<WallDensity::extrapolated, true>()
+                                           : sweep.template operator()<WallDensity::extrapolated, false>();
             else
-                densityRates<Dim, Model, WallDensity::continuity>(particles_, neighbours_, parameters_, diffusion);
+                correctedPressureGradient_ ? sweep.template operator()<WallDensity::continuity, true>()
+                                           : sweep.template operator()<WallDensity::continuity, false>();
         });
     }
 
@@ -455,7 +478,15 @@ private:
             if (laminarViscosity_ && halo_.active()) halo_.refresh(viscousWallVelocity_);
         }
         const PhaseTimes::Scope timing = phaseTimes_.time(Phase::forces);
+        // The kernel-gradient correction's L_i, from the positions and densities of this stage
+        // (the densities have changed since any density sweep used it). A function of the
+        // state alone, so that a restart computes the same L as the uninterrupted run.
+        if (correctedPressureGradient_) updateGradientCorrection();
         const auto sweep = [&]<bool Artificial, bool Laminar>() {
+            if (correctedPressureGradient_)
+                return accelerations<Dim, Artificial, Laminar, true>(particles_, neighbours_, parameters_,
+                                                                     bodyAcceleration_, wallVelocity,
+                                                                     gradientCorrection_.data());
             return accelerations<Dim, Artificial, Laminar>(particles_, neighbours_, parameters_, bodyAcceleration_,
                                                            wallVelocity);
         };
@@ -989,6 +1020,10 @@ private:
     bool summationDensity_ = false;
     bool laminarViscosity_ = false;
     bool shifting_ = false;
+    bool correctedPressureGradient_ = false;
+    std::vector<Eigen::Matrix<double, Dim, Dim>> gradientCorrection_;  // L_i (KernelCorrection.hpp), every stage
+    std::uint64_t neighbourBuilds_ = 0;         // builds of neighbours_ so far
+    std::uint64_t gradientCorrectionList_ = 0;  // the build gradientCorrection_ was computed with (0: none)
     std::vector<Vector> shift_;                  // particle shifting of the next drift (ParticleShifting.hpp)
     ShiftingSurface<Dim> shiftingSurface_;       // its free-surface detection (freeSurface yes)
     bool movingWalls_ = false;

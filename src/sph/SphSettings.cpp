@@ -7,7 +7,8 @@ namespace meniscus {
 
 SchemeSettings readSchemeSettings(const Dictionary& dict) {
     dict.checkKeywords({"kernel", "hOverDx", "density", "densityDiffusion", "viscosity", "walls",
-                        "integrator", "timeStep", "sortInterval", "shifting", "leavingParticles"});
+                        "integrator", "timeStep", "sortInterval", "shifting", "leavingParticles",
+                        "pressureGradient"});
     SchemeSettings s;
     s.kernel = dict.getChoiceOrDefault("kernel", kernelNames(), s.kernel);
     s.hOverDx = dict.getOrDefault("hOverDx", s.hOverDx);
@@ -79,6 +80,12 @@ SchemeSettings readSchemeSettings(const Dictionary& dict) {
             if (s.integrator != "symplectic" && s.integrator != "euler")
                 dict.fail("shifting", "shifting { model sun; } needs integrator symplectic or euler");
         }
+    }
+    if (dict.found("pressureGradient")) {
+        const Dictionary& pressureGradient = dict.subDict("pressureGradient");
+        pressureGradient.checkKeywords({"correction"});
+        s.pressureGradientCorrection =
+            pressureGradient.getChoice("correction", {"none", "kernelGradient"});
     }
     s.leavingParticles = dict.getChoiceOrDefault("leavingParticles", {"remove", "stop"}, s.leavingParticles);
     if (const Entry* entry = dict.findEntry("leavingParticles")) s.leavingParticlesWhere = entry->where();

@@ -33,6 +33,9 @@ struct SchemeSettings {
     std::string shifting = "none";           // none | sun (Sun et al. 2017, sph/ParticleShifting.hpp)
     double shiftingMach = 0.1;               // the flow's reference Mach number U / c0
     bool shiftingFreeSurface = false;        // Sun et al.'s free-surface treatment (tangential shifts near it)
+    // The pressure term's kernel gradient: none | kernelGradient (Bonet & Lok 1999, the
+    // correction of sph/KernelCorrection.hpp).
+    std::string pressureGradientCorrection = "none";
     // A fluid particle outside the bounds of constant/domain (periodic axes aside): removed
     // and counted in the log (remove, as DualSPHysics excludes its particles), or the run
     // stops with a FATAL ERROR after writing the last good state (stop). doc/robustness.md.

@@ -156,6 +156,23 @@ TEST(SolverRestart, IsBitExactWithSummationDensity) {
     expectBitExact(runs);
 }
 
+// The kernel-gradient correction (sph/KernelCorrection.hpp) is recomputed from the state
+// before each force sweep and reused by the next step's first density sweep: the restart
+// computes the same L from the written state. Also a free-surface flow with it: the run
+// must reach its end.
+TEST(SolverRestart, IsBitExactWithTheKernelGradientCorrection) {
+    RestartRuns runs;
+    SmallDamBreakScheme scheme = tutorialScheme;
+    scheme.walls = "generalizedWall";
+    scheme.diffusion = "{ model fourtakas; delta 0.1; }";
+    scheme.pressureGradientCorrection = "kernelGradient";
+    scheme.sortInterval = 7;
+    runBothWays(scheme, runs);
+    if (HasFatalFailure()) return;
+    EXPECT_NE(runs.uninterruptedLog.find("pressure gradient: kernel-gradient correction"), std::string::npos);
+    expectBitExact(runs);
+}
+
 // The other integrators carry no state between steps; they write no dUdt.
 class SolverRestartIntegrator : public ::testing::TestWithParam<const char*> {};
 

@@ -44,11 +44,10 @@ struct TankResult {
 };
 
 // The figures are the largest over the written times t >= 0.5 s.
-// walls: the `walls` model, or "" for the default.
-TankResult runTank(const std::string& walls) {
+TankResult runTank(const std::string& name, const test::SmallTankScheme& scheme) {
     TankResult result;
-    TemporaryCase tank(walls.empty() ? "defaultWalls" : walls + "Walls");
-    test::writeSmallTank(tank, {.walls = walls});
+    TemporaryCase tank(name);
+    test::writeSmallTank(tank, scheme);
     EXPECT_EQ(tank.run("meniscusGen"), 0) << tank.err;
     EXPECT_EQ(tank.run("meniscus"), 0) << tank.out << tank.err;
     result.log = tank.out;
@@ -90,7 +89,7 @@ TankResult runTank(const std::string& walls) {
 }
 
 TEST(SolverWallsTank, GeneralizedWallIsTheDefaultAndHoldsTheWaterAtRest) {
-    const TankResult generalized = runTank("");
+    const TankResult generalized = runTank("defaultWalls", {});
     std::cout << "[ measured ] generalizedWall, t = 0.5 to 1 s: max |p - rho0 g (H - y)| = "
               << 100 * generalized.maxError << "% of rho0 g H, largest mean error "
               << 100 * generalized.meanError << "%, over at least " << generalized.interior
@@ -113,6 +112,41 @@ TEST(SolverWallsTank, GeneralizedWallIsTheDefaultAndHoldsTheWaterAtRest) {
     // integrating their own density again exceed them.
     EXPECT_LE(generalized.maxError, 0.02);
     EXPECT_LE(std::abs(generalized.meanError), 0.0075);
+}
+
+}  // namespace
+}  // namespace meniscus
+
+namespace meniscus {
+namespace {
+
+// h = 1.3 dx, where the plain pressure gradient's lattice deficit (2.6%, testKernelCorrection)
+// leaves the tank's pressure a snapshot of the lattice's rearrangement (3 to 8%, header), with
+// the kernel-gradient correction (sph/KernelCorrection.hpp) and fourtakas diffusion, which has
+// no hydrostatic bias of its own: the tutorial tank2D's scheme.
+TEST(SolverWallsTank, TheKernelGradientCorrectionHoldsTheWaterAtHOverDx13) {
+    test::SmallTankScheme scheme;
+    scheme.hOverDx = 1.3;
+    scheme.densityDiffusion = "fourtakas";
+    const TankResult plain = runTank("plainAt13", scheme);
+    scheme.pressureGradientCorrection = "kernelGradient";
+    const TankResult corrected = runTank("correctedAt13", scheme);
+    for (const auto& [name, tank] : {std::pair{"plain", &plain}, std::pair{"corrected", &corrected}})
+        std::cout << "[ measured ] " << name << ", h = 1.3 dx, fourtakas, t = 0.5 to 1 s: max |p - rho0 g (H - y)| = "
+                  << 100 * tank->maxError << "% of rho0 g H, largest mean error " << 100 * tank->meanError
+                  << "%, over at least " << tank->interior << " interior particles\n";
+    EXPECT_NE(corrected.log.find("pressure gradient: kernel-gradient correction"), std::string::npos) << corrected.log;
+    ASSERT_GT(corrected.interior, 400u);
+    EXPECT_EQ(corrected.escaped, 0u);
+    EXPECT_NE(corrected.log.find("Wall crossings: none"), std::string::npos) << corrected.log;
+    // Measured (one thread): plain max 7.7%, mean +2.1%; corrected max 2.2%, mean +0.20%.
+    // The mean is the pressure profile's offset, which the deficit makes; the maximum is
+    // mostly the scatter of the rearranging lattice, which the correction reduces but does not
+    // remove. Tolerances: 1.4 and 2.5 times the corrected figures, and at most half the plain
+    // maximum; the plain scheme exceeds all three.
+    EXPECT_LE(corrected.maxError, 0.03);
+    EXPECT_LE(std::abs(corrected.meanError), 0.005);
+    EXPECT_LT(corrected.maxError, 0.5 * plain.maxError);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct SmallDamBreakScheme {
     std::string walls = "dynamic";
     std::string density = "continuity";
     std::string diffusion = "{ model molteniColagrossi; delta 0.1; }";
+    std::string pressureGradientCorrection = "none";  // none | kernelGradient
 };
 
 inline void writeSmallDamBreak(const TemporaryCase& damBreak, double endTime, const SmallDamBreakScheme& scheme) {
@@ -42,7 +43,8 @@ inline void writeSmallDamBreak(const TemporaryCase& damBreak, double endTime, co
                    "viscosity " + scheme.viscosity + "\nwalls { model " + scheme.walls + "; }\n"
                    "integrator " + scheme.integrator + ";\n"
                    "timeStep { courant 0.2; force 0.25; viscous 0.125; }\n"
-                   "sortInterval " + std::to_string(scheme.sortInterval) + ";\n");
+                   "sortInterval " + std::to_string(scheme.sortInterval) + ";\n"
+                   "pressureGradient { correction " + scheme.pressureGradientCorrection + "; }\n");
     damBreak.write("constant/transportProperties",
                    "rho0 1000;\nnu 1e-6;\nequationOfState { model tait; c0 " + scheme.c0 + "; gamma 7; }\n");
     damBreak.write("constant/g", "value (0 -9.81 0);\n");

@@ -37,7 +37,8 @@ struct SmallTankScheme {
     double writeInterval = 0.1;
     double hOverDx = 1.5;
     std::string densityDiffusion = "molteniColagrossi";
-    std::string walls;  // the `walls` model; "" leaves the entry out (the default, generalizedWall)
+    std::string walls{};  // the `walls` model; "" leaves the entry out (the default, generalizedWall)
+    std::string pressureGradientCorrection{};  // "" leaves `pressureGradient` out (no correction)
     std::string equationOfState = "model tait; c0 auto; gamma 7;";  // the equationOfState { } body
 };
 
@@ -54,6 +55,9 @@ inline void writeSmallTank(const TemporaryCase& tank, const SmallTankScheme& sch
                "densityDiffusion { model " + scheme.densityDiffusion + "; delta 0.1; }\n"
                "viscosity { model artificial; alpha 0.02; }\n" +
                    (scheme.walls.empty() ? std::string() : "walls { model " + scheme.walls + "; }\n") +
+                   (scheme.pressureGradientCorrection.empty()
+                        ? std::string()
+                        : "pressureGradient { correction " + scheme.pressureGradientCorrection + "; }\n") +
                    "integrator symplectic;\ntimeStep { courant 0.2; force 0.25; viscous 0.125; }\n");
     tank.write("constant/transportProperties",
                "rho0 1000;\nnu 1e-6;\nequationOfState { " + scheme.equationOfState + " }\n");

@@ -1,0 +1,73 @@
+#pragma once
+// Kernel-gradient correction of the pressure gradient (option `pressureGradient { correction
+// kernelGradient; }` of sphSchemes).
+//
+// On a particle lattice the SPH gradient of a linear field is not exact: with
+//   M_i = sum_j V_j r_ji (x) grad_i W_ij = -sum_j F_ij V_j r_ij r_ij^T
+// (the kernel's discrete first moment, F = W'/r, r_ij = x_i - x_j), the sum
+// sum_j V_j (p_j - p_i) grad_i W_ij gives M_i grad p, and M_i is the identity only where the
+// lattice sum equals the kernel's integral. Wendland C2 at h = 1.3 dx on a square lattice has
+// M = 0.974 I (tests/unit/testKernelCorrection): water at rest needs a pressure profile
+// 2.6% steeper than rho g to hold its weight, the error of tutorials/hydrostatics/tank2D.
+// The correction (Bonet & Lok 1999, Comput. Methods Appl. Mech. Eng. 180:97, eq. 48;
+// Randles & Libersky 1996) replaces grad_i W_ij by L_i grad_i W_ij, L_i = M_i^-1, which makes
+// the gradient exact for linear fields whatever the positions. Used in the momentum equation's
+// symmetric pressure term, each pair takes the mean (L_i + L_j) / 2: the pair force stays
+// antisymmetric, so momentum is conserved as without the correction.
+// At a free surface M_i loses about half along the normal (its smallest eigenvalue lambda_i
+// falls to 0.5, Marrone et al. 2010 use lambda < 0.75 to detect the surface) and L_i would
+// double the push of the particles below. There L_i is blended back to the identity:
+//   L_i = I + s (M_i^-1 - I),  s = 0 for lambda_i <= 0.75, 1 for lambda_i >= 0.9, linear between,
+// so the correction acts in the bulk and next to generalized walls (whose particles complete
+// the support), and the surface keeps the plain sum. Walls get no matrix of their own:
+// a fluid-wall pair uses the fluid particle's L_i.
+
+#include "particles/ParticleSet.hpp"
+#include "search/NeighbourList.hpp"
+#include "search/PairSums.hpp"
+#include "sph/ParticleShifting.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace meniscus {
+
+struct KernelCorrectionBlend {
+    static constexpr double surfaceEigenvalue = 0.75;  // below: no correction (Marrone 2010's surface)
+    static constexpr double fullEigenvalue = 0.9;      // above: the full M^-1
+};
+
+// L_i of every fluid particle (the identity for walls) from the step's list.
+template <int Dim>
+void kernelGradientCorrections(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
+                               std::vector<Eigen::Matrix<double, Dim, Dim>>& correction) {
+    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Matrix = Eigen::Matrix<double, Dim, Dim>;
+    correction.resize(particles.size());
+    const Vector* position = particles.position.data();
+    const double* mass = particles.mass.data();
+    const std::uint8_t* isFluid = particles.isFluid.data();
+    const double* volume = perParticleValues<double>(neighbours, particles.size(), [&](std::size_t i) {
+        return mass[i] / particles.density[i];
+    });
+    Matrix* out = correction.data();
+    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+        const Vector rij = position[i] - position[j];
+        const Matrix outer = -F * (rij * rij.transpose());
+        return PairTerms<Matrix>{volume[j] * outer, volume[i] * outer};
+    };
+    sumOverPairs(neighbours, particles.size(), Matrix::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; },
+                 pair, [&](std::size_t i, const Matrix& moment) {
+                     out[i].setIdentity();
+                     if (!isFluid[i]) return 0.0;
+                     const double lambda = smallestEigenvalue<Dim>(moment);
+                     const double s = std::clamp((lambda - KernelCorrectionBlend::surfaceEigenvalue) /
+                                                     (KernelCorrectionBlend::fullEigenvalue -
+                                                      KernelCorrectionBlend::surfaceEigenvalue),
+                                                 0.0, 1.0);
+                     if (s > 0) out[i] += s * (moment.inverse() - Matrix::Identity());
+                     return 0.0;
+                 });
+}
+
+}  // namespace meniscus
