@@ -14,6 +14,7 @@
 
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
+#include "search/PairSums.hpp"
 #include "sph/SurfaceTension.hpp"
 
 #include <Eigen/Core>
@@ -38,17 +39,30 @@ struct AkinciAdhesion {
         Vector force = Vector::Zero();
         for (std::uint32_t n = 0; n < list.count; ++n) {
             const std::uint32_t k = list.index[n];
-            if (p.isFluid[k]) continue;
-            const double beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
-            if (beta == 0.0) continue;
-            const Vector rik = p.position[i] - p.position[k];
-            const double r = rik.norm();
-            const double A = kernel.value(r);
-            if (A == 0.0) continue;
-            const double psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
-            force -= (beta * p.mass[i] * psi * A / r) * rik;
+            if (!p.isFluid[k]) force += wallForce(p, i, k, p.position[i] - p.position[k]);
         }
         return force;
+    }
+
+    // The pair (i, j) of a pair sweep (search/PairSums.hpp): F_ik on the one of them that is
+    // fluid when the other is a wall particle; nothing on the wall (see above) and nothing
+    // between two fluid or two wall particles.
+    PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+        PairTerms<Vector> terms{Vector::Zero(), Vector::Zero()};
+        if (p.isFluid[i] && !p.isFluid[j]) terms.toI = wallForce(p, i, j, rij);
+        else if (!p.isFluid[i] && p.isFluid[j]) terms.toJ = wallForce(p, j, i, Vector(-rij));
+        return terms;
+    }
+
+    // F_ik of wall particle k on fluid particle i, r_ik = x_i - x_k.
+    Vector wallForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t k, const Vector& rik) const {
+        const double beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
+        if (beta == 0.0) return Vector::Zero();
+        const double r = rik.norm();
+        const double A = kernel.value(r);
+        if (A == 0.0) return Vector::Zero();
+        const double psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
+        return (-beta * p.mass[i] * psi * A / r) * rik;
     }
 
     std::vector<double> betaOfGroup;
@@ -63,18 +77,32 @@ struct NoCohesion {
                                           const NeighbourList::Neighbours&) const {
         return Eigen::Matrix<double, Dim, 1>::Zero();
     }
+    PairTerms<Eigen::Matrix<double, Dim, 1>> pairTerms(const ParticleSet<Dim>&, std::size_t, std::size_t,
+                                                       const Eigen::Matrix<double, Dim, 1>&) const {
+        return {Eigen::Matrix<double, Dim, 1>::Zero(), Eigen::Matrix<double, Dim, 1>::Zero()};
+    }
 };
 
 // addSurfaceForces (sph/SurfaceTension.hpp) with the adhesion in the same sweep: a_i += (F_i
 // + F_i^adhesion) / m_i for every fluid particle; returns the fluid's largest |a_i| after.
-// Only a case with a wetting entry instantiates it (SurfaceForces.hpp).
+// Only a case with a wetting entry instantiates it (SurfaceForces.hpp). A pair model
+// (PairSurfaceModel) takes the fluid pairs and the adhesion the wall pairs of one pair sweep,
+// over either storage of the list; another model gathers, with the adhesion, from both sides.
 template <int Dim, class Model>
 double addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                                    Model& model, const AkinciAdhesion<Dim>& adhesion) {
     model.prepare(particles, neighbours);
-    return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
-        return Eigen::Matrix<double, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
-    });
+    if constexpr (PairSurfaceModel<Model, Dim>) {
+        const std::uint8_t* isFluid = particles.isFluid.data();
+        return addFluidPairForces(particles, neighbours, [&](std::size_t i, std::uint32_t j, const auto& rij) {
+            return isFluid[i] && isFluid[j] ? model.pairTerms(particles, i, j, rij)
+                                            : adhesion.pairTerms(particles, i, j, rij);
+        });
+    } else {
+        return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
+            return Eigen::Matrix<double, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
+        });
+    }
 }
 
 }  // namespace meniscus

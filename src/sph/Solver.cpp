@@ -49,6 +49,7 @@ struct SurfaceForces {
     SurfaceForces(const SurfaceTensionSettings&, const Kernel&, double, double, double, const WettingSettings&) {}
     static constexpr bool enabled() { return false; }
     static constexpr bool active() { return false; }
+    static constexpr bool needsBothSidesList() { return false; }
     static constexpr double sigma() { return 0.0; }
     double addTo(ParticleSet<Dim>&, const NeighbourList&) { return 0.0; }
     void describe(std::ostream&) const {}
@@ -358,9 +359,10 @@ private:
         // exchange nothing; ghosts get no row.
         neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                           gradientWeight(kernel_), realCount_, PairStorage::once);
-        // The surface-tension and adhesion sweeps gather from a list of both sides of every
-        // pair (doc/design-decisions.md): built only when one of them is on.
-        if (surface_.active())
+        // csf and the other gathering surface models read a list of both sides of every pair
+        // (doc/design-decisions.md): built only for them; akinci, pairwise and adhesion run
+        // over the pair-once list.
+        if (surface_.needsBothSidesList())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                                        gradientWeight(kernel_), realCount_, PairStorage::bothSides);
     }
@@ -465,9 +467,11 @@ private:
                                                       : (artificial ? sweep.template operator()<true, false>()
                                                                     : sweep.template operator()<false, false>());
         maxAcceleration_ = bounds.maxAcceleration;
-        // Surface tension (sph/SurfaceForces.hpp): a sweep of its own over the same list for
-        // now, run only when a model is on; it adds F / m to the accelerations.
-        if (surface_.active()) maxAcceleration_ = surface_.addTo(particles_, bothSidesNeighbours_);
+        // Surface tension (sph/SurfaceForces.hpp): a sweep of its own, run only when a model
+        // is on; it adds F / m to the accelerations.
+        if (surface_.active())
+            maxAcceleration_ =
+                surface_.addTo(particles_, surface_.needsBothSidesList() ? bothSidesNeighbours_ : neighbours_);
         if (shifting_)
             particleShifts(particles_, neighbours_, kernel_, domain_.spacing, settings_.scheme.courant,
                            settings_.scheme.shiftingMach, shift_,
@@ -984,7 +988,7 @@ private:
     ParticleSet<Dim> particles_;
     CellList<Dim> cells_{2};  // half-support cells: fewer candidates (search/CellList.hpp)
     NeighbourList neighbours_;
-    NeighbourList bothSidesNeighbours_;  // surface tension and adhesion only
+    NeighbourList bothSidesNeighbours_;  // the gathering surface models only (csf, ...)
     bool generalizedWall_ = false;
     bool summationDensity_ = false;
     bool laminarViscosity_ = false;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -105,8 +106,24 @@ public:
     bool active() const { return enabled() || adhesion_.has_value(); }  // surface tension or wetting
     double sigma() const { return sigma_; }  // N/m (equivalent, for pairwise)
 
+    // Whether the model gathers, and so needs a list of both sides of every pair (csf,
+    // surfaceStress, surfaceEnergy); the pair models (akinci, pairwise, adhesion alone) run
+    // over the solver's pair-once list.
+    bool needsBothSidesList() const {
+        return std::visit(
+            [](const auto& model) {
+                using Model = std::decay_t<decltype(model)>;
+                if constexpr (std::is_same_v<Model, std::monostate>) return false;
+                else return !PairSurfaceModel<Model, Dim>;
+            },
+            model_);
+    }
+
     // Adds F_i / m_i to the fluid's accelerations; returns the fluid's largest |a| after.
     double addTo(ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
+        if (neighbours.eachPairOnce() && needsBothSidesList())
+            throw std::logic_error("SurfaceForces::addTo: " + toString(settings_.model) +
+                                   " gathers from a list of both sides, given a pair-once list");
         return std::visit(
             [&](auto& model) -> double {
                 if constexpr (std::is_same_v<std::decay_t<decltype(model)>, std::monostate>) {

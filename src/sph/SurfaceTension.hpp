@@ -3,6 +3,9 @@
 // the models as small types, each giving the surface force F_i on a fluid particle, and one
 // sweep over the step's neighbour list that adds F_i / m_i to the particles' acceleration.
 // The models are forces (N), not accelerations: a_i = F_i / m_i is taken in the sweep.
+// The pairwise models (akinci, pairwise) give each pair's force on both particles
+// (pairTerms), so their sweeps run over either storage of the list (search/PairSums.hpp),
+// the solver's pair-once list included; csf gathers, from a list of both sides.
 //
 //  akinci    Akinci, Akinci & Teschner (2013, ACM Trans. Graph. 32(6):182, "Versatile surface
 //            tension and adhesion for SPH fluids"): cohesion (their eq. 1-2), normals (eq. 3),
@@ -19,11 +22,13 @@
 
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
+#include "search/PairSums.hpp"
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <functional>
 #include <numbers>
 #include <vector>
@@ -101,27 +106,28 @@ double flatSurfaceTension(PairFunction f, double rho0, double support) {
 
 // grad c_i = sum_j V_j grad_i W_ij over the fluid neighbours j (V_j = m_j / rho_j): the
 // gradient of the colour (the kernel sum of the fluid's volume), which at a free surface
-// points into the fluid with |grad c| ~ 1 / support; 0 for wall particles.
+// points into the fluid with |grad c| ~ 1 / support; 0 for wall particles. Either storage
+// of the list: j's term is V_i grad_j W_ji = -V_i F r_ij.
 template <int Dim>
 void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                      std::vector<Eigen::Matrix<double, Dim, 1>>& gradient) {
     using Vector = Eigen::Matrix<double, Dim, 1>;
     const std::size_t n = particles.size();
     gradient.resize(n);
-#pragma omp parallel for schedule(dynamic, NeighbourList::blockSize)
-    for (std::size_t i = 0; i < n; ++i) {
-        Vector sum = Vector::Zero();
-        if (particles.isFluid[i]) {
-            const Vector xi = particles.position[i];
-            const NeighbourList::Neighbours list = neighbours.of(i);
-            for (std::uint32_t k = 0; k < list.count; ++k) {
-                const std::uint32_t j = list.index[k];
-                if (!particles.isFluid[j]) continue;
-                sum += (particles.mass[j] / particles.density[j] * list.weight[k]) * (xi - particles.position[j]);
-            }
-        }
-        gradient[i] = sum;
-    }
+    const std::uint8_t* isFluid = particles.isFluid.data();
+    const Vector* position = particles.position.data();
+    const double* volume = perParticleValues<double>(
+        neighbours, n, [&](std::size_t i) { return particles.mass[i] / particles.density[i]; });
+    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+        if (!(isFluid[i] && isFluid[j])) return PairTerms<Vector>{Vector::Zero(), Vector::Zero()};
+        const Vector rij = position[i] - position[j];
+        return PairTerms<Vector>{(volume[j] * F) * rij, (volume[i] * F) * Vector(-rij)};
+    };
+    sumOverPairs(neighbours, n, Vector::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; }, pair,
+                 [&](std::size_t i, const Vector& sum) {
+                     gradient[i] = isFluid[i] ? sum : Vector::Zero();
+                     return 0.0;
+                 });
 }
 
 // F_i = sum over the fluid neighbours j of model.pairForce(i, j, r_ij): the force of a
@@ -158,12 +164,24 @@ struct AkinciSurfaceTension {
         for (Vector& n : normal) n *= scale;
     }
 
-    Vector pairForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+    // F_ij and F_ji of the fluid pair (i, j): K_ij is symmetric, the curvature term changes
+    // sign with n_i - n_j and the cohesion with r_ij; each side keeps its own mass.
+    PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
         const double r = rij.norm();
         const double K = 2.0 * rho0 / (p.density[i] + p.density[j]);
-        Vector force = -gamma * p.mass[i] * (normal[i] - normal[j]);
-        if (r > 0.0) force -= (gamma * p.mass[i] * p.mass[j] * cohesion.value(r) / r) * rij;
-        return K * force;
+        const Vector difference = normal[i] - normal[j];
+        Vector toI = -gamma * p.mass[i] * difference;
+        Vector toJ = gamma * p.mass[j] * difference;
+        if (r > 0.0) {
+            const double cohesionOverR = cohesion.value(r) / r;
+            toI -= (gamma * p.mass[i] * p.mass[j] * cohesionOverR) * rij;
+            toJ += (gamma * p.mass[j] * p.mass[i] * cohesionOverR) * rij;
+        }
+        return {K * toI, K * toJ};
+    }
+
+    Vector pairForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+        return pairTerms(p, i, j, rij).toI;
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours& list) const {
@@ -185,8 +203,13 @@ struct PairwiseCohesion {
 
     void prepare(const ParticleSet<Dim>&, const NeighbourList&) {}
 
-    Vector pairForce(const ParticleSet<Dim>& p, std::size_t, std::size_t j, const Vector& rij) const {
-        return (-alpha * p.mass[j] * kernel.value(rij.norm())) * rij;
+    PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+        const double W = kernel.value(rij.norm());
+        return {(-alpha * p.mass[j] * W) * rij, (alpha * p.mass[i] * W) * rij};
+    }
+
+    Vector pairForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+        return pairTerms(p, i, j, rij).toI;
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours& list) const {
@@ -288,13 +311,49 @@ double addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbou
     return std::sqrt(largest2);
 }
 
-// The model's forces, after its pre-pass.
+// A model whose force is a sum of pair forces given for both particles of a pair.
+template <class Model, int Dim>
+concept PairSurfaceModel = requires(const Model& model, const ParticleSet<Dim>& p, const Eigen::Matrix<double, Dim, 1>& r) {
+    { model.pairTerms(p, std::size_t{0}, std::size_t{0}, r) } -> std::same_as<PairTerms<Eigen::Matrix<double, Dim, 1>>>;
+};
+
+// addFluidForces for pair forces, over either storage of the list (search/PairSums.hpp):
+// F_i = sum of pairForce(i, j, r_ij).toI over i's pairs and of .toJ over the pairs where i
+// is j; a_i += F_i / m_i for the fluid; returns the fluid's largest |a_i| after. pairForce
+// gives every pair's terms, wall pairs included (zero where a model has none).
+template <int Dim, class PairForce>
+double addFluidPairForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const PairForce& pairForce) {
+    using Vector = Eigen::Matrix<double, Dim, 1>;
+    const std::uint8_t* isFluid = particles.isFluid.data();
+    const Vector* position = particles.position.data();
+    const double largest2 = sumOverPairs(
+        neighbours, particles.size(), Vector::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; },
+        [&](std::size_t i, std::uint32_t j, double) { return pairForce(i, j, Vector(position[i] - position[j])); },
+        [&](std::size_t i, const Vector& force) {
+            if (!isFluid[i]) return 0.0;
+            particles.acceleration[i] += force / particles.mass[i];
+            return particles.acceleration[i].squaredNorm();
+        });
+    return std::sqrt(largest2);
+}
+
+// The model's forces, after its pre-pass: pair by pair for a pair model (fluid pairs only),
+// else each fluid particle's gather.
 template <int Dim, class Model>
 double addSurfaceForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, Model& model) {
     model.prepare(particles, neighbours);
-    return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
-        return model.forceOn(particles, i, list);
-    });
+    if constexpr (PairSurfaceModel<Model, Dim>) {
+        const std::uint8_t* isFluid = particles.isFluid.data();
+        return addFluidPairForces(particles, neighbours, [&](std::size_t i, std::uint32_t j, const auto& rij) {
+            using Vector = Eigen::Matrix<double, Dim, 1>;
+            if (!(isFluid[i] && isFluid[j])) return PairTerms<Vector>{Vector::Zero(), Vector::Zero()};
+            return model.pairTerms(particles, i, j, rij);
+        });
+    } else {
+        return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
+            return model.forceOn(particles, i, list);
+        });
+    }
 }
 
 }  // namespace meniscus

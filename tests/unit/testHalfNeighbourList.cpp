@@ -6,7 +6,9 @@
 //  * every sweep of the solver gives the same rates to round-off: continuity with each
 //    density-diffusion model and both wall models, momentum (artificial and laminar
 //    viscosity), the generalized-wall extrapolation, summation density, shifting, the
-//    renormalised gradient and the wall-crossing count. Tolerance: the largest difference
+//    renormalised gradient, the wall-crossing count, and the pair surface forces (Akinci's
+//    normals and force, the pairwise cohesion, Akinci's adhesion to the walls; not with
+//    ghosts, which surface tension does not run with). Tolerance: the largest difference
 //    over the particles, at most 1e-12 of the largest magnitude of that rate (the sums hold
 //    the same terms in another order; round-off is ~1e-16 of a term times ~30 terms).
 
@@ -21,6 +23,8 @@
 #include "sph/Kernels.hpp"
 #include "sph/ParticleShifting.hpp"
 #include "sph/SummationDensity.hpp"
+#include "sph/Adhesion.hpp"
+#include "sph/SurfaceTension.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -243,6 +247,44 @@ void expectSameRates(Cloud<Dim>& cloud) {
     EXPECT_GT(crossingsB.count, 0u);  // with 3 dx as the "spacing", the first fluid rows count
     EXPECT_EQ(crossingsA.count, crossingsB.count);
     EXPECT_EQ(crossingsA.first, crossingsB.first);
+
+    if (cloud.halo.active()) return;
+    // Surface forces: the normals of Akinci's model, then each pair model's acceleration and
+    // largest |a| (the cloud's masses and densities differ, so K_ij != 1 and m_i != m_j),
+    // against the pair sweep over the two-sided list and against each particle's gather of
+    // its own forces (forceOn).
+    AkinciSurfaceTension<Dim> akinciA(2.0, rho0, cloud.kernel.support()), akinciB = akinciA;
+    akinciA.prepare(cloud.particles, cloud.once);
+    akinciB.prepare(cloud.particles, cloud.bothSides);
+    EXPECT_LE(relativeDifference(akinciA.normal, akinciB.normal, n), tolerance) << "Akinci normals";
+    PairwiseCohesion<Dim, WendlandC2<Dim>> pairwise(3.0, cloud.kernel);
+    AkinciAdhesion<Dim> adhesion({5.0}, cloud.kernel.support());
+    NoCohesion<Dim> noCohesion;
+    const auto surfaceFor = [&](auto model, bool withAdhesion, const char* name) {
+        double largestA = 0, largestB = 0;
+        const auto [a, b] = cloud.both([&](ParticleSet<Dim>& p, const NeighbourList& list) {
+            p.acceleration.assign(p.size(), Vector::Zero());
+            const double largest = withAdhesion ? addSurfaceAndAdhesionForces(p, list, model, adhesion)
+                                                : addSurfaceForces(p, list, model);
+            (&list == &cloud.once ? largestA : largestB) = largest;
+        });
+        EXPECT_LE(relativeDifference(a.acceleration, b.acceleration, n), tolerance) << name;
+        ParticleSet<Dim> gathered = cloud.particles;
+        gathered.acceleration.assign(gathered.size(), Vector::Zero());
+        model.prepare(gathered, cloud.bothSides);
+        addFluidForces(gathered, cloud.bothSides, [&](std::size_t i, const NeighbourList::Neighbours& list) {
+            Vector force = model.forceOn(gathered, i, list);
+            if (withAdhesion) force += adhesion.forceOn(gathered, i, list);
+            return force;
+        });
+        EXPECT_LE(relativeDifference(a.acceleration, gathered.acceleration, n), tolerance) << name << " (gather)";
+        EXPECT_GT(largestB, 0) << name;
+        EXPECT_NEAR(largestA, largestB, tolerance * largestB) << name;
+    };
+    surfaceFor(akinciA, false, "akinci");
+    surfaceFor(pairwise, false, "pairwise");
+    surfaceFor(akinciA, true, "akinci with adhesion");
+    surfaceFor(noCohesion, true, "adhesion alone");
 }
 
 class HalfNeighbourList : public ::testing::TestWithParam<int> {
