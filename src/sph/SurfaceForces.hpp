@@ -106,14 +106,17 @@ public:
     bool active() const { return enabled() || adhesion_.has_value(); }  // surface tension or wetting
     double sigma() const { return sigma_; }  // N/m (equivalent, for pairwise)
 
-    // Whether the model gathers, and so needs a list of both sides of every pair (csf,
-    // surfaceStress, surfaceEnergy); the pair models (akinci, pairwise, adhesion alone) run
-    // over the solver's pair-once list.
+    // Whether the model gathers, and so needs a list of both sides of every pair
+    // (surfaceStress, surfaceEnergy; csf with a wall contact angle, whose condition gathers,
+    // or with adhesion, which a gathering model takes in its gather); the pair models
+    // (akinci, pairwise, adhesion alone) and csf's own passes run over the pair-once list.
     bool needsBothSidesList() const {
         return std::visit(
-            [](const auto& model) {
+            [this](const auto& model) {
                 using Model = std::decay_t<decltype(model)>;
                 if constexpr (std::is_same_v<Model, std::monostate>) return false;
+                else if constexpr (std::is_same_v<Model, ContinuumSurfaceForce<Dim>>)
+                    return static_cast<bool>(model.correctNormals) || adhesion_.has_value();
                 else return !PairSurfaceModel<Model, Dim>;
             },
             model_);

@@ -5,7 +5,8 @@
 // The models are forces (N), not accelerations: a_i = F_i / m_i is taken in the sweep.
 // The pairwise models (akinci, pairwise) give each pair's force on both particles
 // (pairTerms), so their sweeps run over either storage of the list (search/PairSums.hpp),
-// the solver's pair-once list included; csf gathers, from a list of both sides.
+// the solver's pair-once list included; so do csf's passes, but its wall contact-angle
+// condition and a gathering model with adhesion need a list of both sides.
 //
 //  akinci    Akinci, Akinci & Teschner (2013, ACM Trans. Graph. 32(6):182, "Versatile surface
 //            tension and adhesion for SPH fluids"): cohesion (their eq. 1-2), normals (eq. 3),
@@ -260,23 +261,30 @@ struct ContinuumSurfaceForce {
             unitNormal[i] = hasNormal[i] ? Vector(gradient[i] / length) : Vector::Zero();
         }
         if (correctNormals) correctNormals(particles, neighbours, gradient, unitNormal, hasNormal);
-#pragma omp parallel for schedule(dynamic, NeighbourList::blockSize)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!hasNormal[i]) continue;
-            const NeighbourList::Neighbours list = neighbours.of(i);
-            double divergence = 0.0, normalisation = 0.0;
-            for (std::uint32_t k = 0; k < list.count; ++k) {
-                const std::uint32_t j = list.index[k];
-                if (!particles.isFluid[j] || !hasNormal[j]) continue;
-                const Vector rij = particles.position[i] - particles.position[j];
-                const double volume = particles.mass[j] / particles.density[j];
-                const double F = list.weight[k];  // grad_i W_ij = F r_ij, F <= 0
-                const double along = rij.dot(unitNormal[i]);
-                divergence += volume * F * (unitNormal[j] - unitNormal[i]).dot(rij);
-                normalisation -= volume * F * (rij.squaredNorm() - along * along);
-            }
-            curvature[i] = normalisation > 0.0 ? -(Dim - 1) * divergence / normalisation : 0.0;
-        }
+        // (divergence, normalisation) of kappa_i, over either storage of the list: the pair's
+        // terms for j are i's with i and j swapped (r_ji = -r_ij, the same F).
+        const std::uint8_t* isFluid = particles.isFluid.data();
+        const Vector* position = particles.position.data();
+        const double* volume = perParticleValues<double>(
+            neighbours, n, [&](std::size_t i) { return particles.mass[i] / particles.density[i]; });
+        const auto terms = [&](std::size_t i, std::size_t j, const Vector& rij, double F) {
+            const double along = rij.dot(unitNormal[i]);  // grad_i W_ij = F r_ij, F <= 0
+            return Eigen::Vector2d(volume[j] * F * (unitNormal[j] - unitNormal[i]).dot(rij),
+                                   -(volume[j] * F * (rij.squaredNorm() - along * along)));
+        };
+        const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+            if (!(isFluid[i] && isFluid[j] && hasNormal[i] && hasNormal[j]))
+                return PairTerms<Eigen::Vector2d>{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+            const Vector rij = position[i] - position[j];
+            return PairTerms<Eigen::Vector2d>{terms(i, j, rij, F), terms(j, i, Vector(-rij), F)};
+        };
+        sumOverPairs(neighbours, n, Eigen::Vector2d::Zero().eval(), [&](std::size_t i) { return hasNormal[i] != 0; },
+                     pair, [&](std::size_t i, const Eigen::Vector2d& sums) {
+                         const double divergence = sums[0], normalisation = sums[1];
+                         curvature[i] =
+                             hasNormal[i] && normalisation > 0.0 ? -(Dim - 1) * divergence / normalisation : 0.0;
+                         return 0.0;
+                     });
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours&) const {

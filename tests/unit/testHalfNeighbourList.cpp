@@ -7,7 +7,8 @@
 //    density-diffusion model and both wall models, momentum (artificial and laminar
 //    viscosity), the generalized-wall extrapolation, summation density, shifting, the
 //    renormalised gradient, the wall-crossing count, and the pair surface forces (Akinci's
-//    normals and force, the pairwise cohesion, Akinci's adhesion to the walls; not with
+//    normals and force, the pairwise cohesion, Akinci's adhesion to the walls, the csf
+//    curvature; not with
 //    ghosts, which surface tension does not run with). Tolerance: the largest difference
 //    over the particles, at most 1e-12 of the largest magnitude of that rate (the sums hold
 //    the same terms in another order; round-off is ~1e-16 of a term times ~30 terms).
@@ -285,6 +286,14 @@ void expectSameRates(Cloud<Dim>& cloud) {
     surfaceFor(pairwise, false, "pairwise");
     surfaceFor(akinciA, true, "akinci with adhesion");
     surfaceFor(noCohesion, true, "adhesion alone");
+    // csf: its curvature pass (a pair sweep) and so its force, which reads no list.
+    ContinuumSurfaceForce<Dim> csfA(0.07, cloud.kernel.h), csfB = csfA;
+    csfA.prepare(cloud.particles, cloud.once);
+    csfB.prepare(cloud.particles, cloud.bothSides);
+    std::size_t withNormal = 0;
+    for (std::size_t i = 0; i < n; ++i) withNormal += csfB.hasNormal[i];
+    EXPECT_GT(withNormal, 0u);
+    EXPECT_LE(relativeDifference(csfA.curvature, csfB.curvature, n), tolerance) << "csf curvature";
 }
 
 class HalfNeighbourList : public ::testing::TestWithParam<int> {
