@@ -359,9 +359,9 @@ private:
         // exchange nothing; ghosts get no row.
         neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                           gradientWeight(kernel_), realCount_, PairStorage::once);
-        // csf and the other gathering surface models read a list of both sides of every pair
-        // (doc/design-decisions.md): built only for them; akinci, pairwise and adhesion run
-        // over the pair-once list.
+        // The surface models that still gather (SurfaceForces::needsBothSidesList: surfaceStress,
+        // surfaceEnergy, csf with a wall contact angle or adhesion) read a list of both sides of
+        // every pair (doc/design-decisions.md), built only for them; the others run over this one.
         if (surface_.needsBothSidesList())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                                        gradientWeight(kernel_), realCount_, PairStorage::bothSides);
@@ -988,7 +988,7 @@ private:
     ParticleSet<Dim> particles_;
     CellList<Dim> cells_{2};  // half-support cells: fewer candidates (search/CellList.hpp)
     NeighbourList neighbours_;
-    NeighbourList bothSidesNeighbours_;  // the gathering surface models only (csf, ...)
+    NeighbourList bothSidesNeighbours_;  // the gathering surface models only
     bool generalizedWall_ = false;
     bool summationDensity_ = false;
     bool laminarViscosity_ = false;
