@@ -50,6 +50,7 @@ struct SurfaceForces {
     SurfaceForces(const SurfaceTensionSettings&, const Kernel&, double, double, double, const WettingSettings&) {}
     static constexpr bool enabled() { return false; }
     static constexpr bool active() { return false; }
+    static constexpr bool needsBothSidesList() { return false; }
     static constexpr double sigma() { return 0.0; }
     double addTo(ParticleSet<Dim>&, const NeighbourList&) { return 0.0; }
     void describe(std::ostream&) const {}
@@ -363,9 +364,10 @@ private:
         neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                           gradientWeight(kernel_), realCount_, PairStorage::once);
         ++neighbourBuilds_;
-        // The surface-tension and adhesion sweeps gather from a list of both sides of every
-        // pair (doc/design-decisions.md): built only when one of them is on.
-        if (surface_.active())
+        // The surface models that still gather (SurfaceForces::needsBothSidesList: surfaceStress,
+        // surfaceEnergy, csf with a wall contact angle or adhesion) read a list of both sides of
+        // every pair (doc/design-decisions.md), built only for them; the others run over this one.
+        if (surface_.needsBothSidesList())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                                        gradientWeight(kernel_), realCount_, PairStorage::bothSides);
     }
@@ -496,9 +498,11 @@ private:
                                                       : (artificial ? sweep.template operator()<true, false>()
                                                                     : sweep.template operator()<false, false>());
         maxAcceleration_ = bounds.maxAcceleration;
-        // Surface tension (sph/SurfaceForces.hpp): a sweep of its own over the same list for
-        // now, run only when a model is on; it adds F / m to the accelerations.
-        if (surface_.active()) maxAcceleration_ = surface_.addTo(particles_, bothSidesNeighbours_);
+        // Surface tension (sph/SurfaceForces.hpp): a sweep of its own, run only when a model
+        // is on; it adds F / m to the accelerations.
+        if (surface_.active())
+            maxAcceleration_ =
+                surface_.addTo(particles_, surface_.needsBothSidesList() ? bothSidesNeighbours_ : neighbours_);
         if (shifting_)
             particleShifts(particles_, neighbours_, kernel_, domain_.spacing, settings_.scheme.courant,
                            settings_.scheme.shiftingMach, shift_,
@@ -1015,7 +1019,7 @@ private:
     ParticleSet<Dim> particles_;
     CellList<Dim> cells_{2};  // half-support cells: fewer candidates (search/CellList.hpp)
     NeighbourList neighbours_;
-    NeighbourList bothSidesNeighbours_;  // surface tension and adhesion only
+    NeighbourList bothSidesNeighbours_;  // the gathering surface models only
     bool generalizedWall_ = false;
     bool summationDensity_ = false;
     bool laminarViscosity_ = false;
