@@ -16,6 +16,14 @@ option(MENISCUS_NATIVE "Compile for the host processor (-march=native)" ON)
 # them is refused), to measure what a case without them pays for their presence (issue 8:
 # benchmarks/payForWhatYouUse.sh). Not for users.
 option(MENISCUS_SURFACE_TENSION "Compile the surface-tension and adhesion forces into the solver" ON)
+# The floating-point type of the particle data and the pair arithmetic (src/core/Real.hpp):
+# double, or float for half the memory a particle (issue 8; its effect on the tutorials'
+# errors: benchmarks/results/singlePrecision.md). Time, reductions and files stay double.
+set(MENISCUS_REAL double CACHE STRING "Floating-point type of the particle data: double or float")
+set_property(CACHE MENISCUS_REAL PROPERTY STRINGS double float)
+if(NOT MENISCUS_REAL STREQUAL "double" AND NOT MENISCUS_REAL STREQUAL "float")
+  message(FATAL_ERROR "MENISCUS_REAL is '${MENISCUS_REAL}': valid choices are double and float")
+endif()
 option(MENISCUS_WERROR "Treat warnings as errors" ON)
 option(MENISCUS_TESTS "Build the tests" ON)
 option(MENISCUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (bin/testSanitized, build-sanitize)" OFF)
@@ -30,6 +38,13 @@ else()
 endif()
 option(MENISCUS_BENCHMARKS "Build the micro-benchmarks in benchmarks/ (Google Benchmark; not part of ctest)"
        ${benchmarksDefault})
+
+# The micro-benchmarks copy the sweeps in double (benchmarks/micro, compared to 1e-12): not
+# converted to Real yet, so a float build leaves them out.
+if(MENISCUS_REAL STREQUAL "float" AND MENISCUS_BENCHMARKS)
+  message(STATUS "MENISCUS_REAL=float: the micro-benchmarks (benchmarks/micro) are double only; not built")
+  set(MENISCUS_BENCHMARKS OFF)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -49,6 +64,9 @@ if(MENISCUS_WERROR)
 endif()
 if(MENISCUS_NATIVE)
   target_compile_options(meniscusOptions INTERFACE -march=native)
+endif()
+if(MENISCUS_REAL STREQUAL "float")
+  target_compile_definitions(meniscusOptions INTERFACE MENISCUS_REAL_FLOAT)
 endif()
 if(NOT MENISCUS_SURFACE_TENSION)
   target_compile_definitions(meniscusOptions INTERFACE MENISCUS_NO_SURFACE_FORCES)

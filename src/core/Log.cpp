@@ -1,5 +1,7 @@
 #include "core/Log.hpp"
 
+#include "core/Real.hpp"
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -48,7 +50,8 @@ BannerFacts currentBannerFacts(const std::string& commandLine,
 #else
     const char* mode = "debug";
 #endif
-    facts.build = facts.version + " (" + compilerName() + ", " + mode + ")";
+    // The precision of the particle data (cmake -DMENISCUS_REAL, core/Real.hpp): which build ran.
+    facts.build = facts.version + " (" + compilerName() + ", " + mode + ", particle data " + realName + ")";
     facts.exec = commandLine;
 
     const std::time_t now = std::time(nullptr);

@@ -7,6 +7,7 @@
 // writes them to 0/id; every re-ordering, periodic ghost and restart carries it along; a
 // removed particle takes its id with it). A label field as OpenFOAM's (int32, label=32).
 
+#include "core/Real.hpp"
 #include "core/ScratchBuffer.hpp"
 
 #include <Eigen/Core>
@@ -21,15 +22,15 @@ namespace meniscus {
 
 template <int Dim>
 struct ParticleSet {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     std::vector<Vector> position;
     std::vector<Vector> velocity;
     std::vector<Vector> acceleration;
-    std::vector<double> density;
-    std::vector<double> densityRate;
-    std::vector<double> pressure;
-    std::vector<double> mass;
+    std::vector<Real> density;
+    std::vector<Real> densityRate;
+    std::vector<Real> pressure;
+    std::vector<Real> mass;
     std::vector<std::int32_t> group;
     std::vector<std::uint8_t> isFluid;
     std::vector<std::int32_t> id;

@@ -29,7 +29,7 @@ void forEachPairWithinDim(const std::vector<Eigen::Vector3d>& queries,
         upper = upper.cwiseMax(points.back());
     }
     for (const auto& x : queries) points.push_back(x.head<Dim>());
-    CellList<Dim> cells(lower, upper, radius, 1);
+    CellList<Dim, double> cells(lower, upper, radius, 1);
     cells.build(points);
     const std::size_t sourceCount = sources.size();
     const double radius2 = radius * radius;

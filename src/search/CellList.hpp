@@ -11,6 +11,7 @@
 // Particles outside the bounds are put in the border cells, which keeps the search correct
 // (only slower) for a particle that has left the domain.
 
+#include "core/Real.hpp"
 #include <Eigen/Core>
 
 #include <omp.h>
@@ -23,23 +24,24 @@
 
 namespace meniscus {
 
-template <int Dim>
+// Scalar: the positions' type (the particles' Real; the post-processing's double points).
+template <int Dim, class Scalar = Real>
 class CellList {
 public:
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Scalar, Dim, 1>;
 
     CellList() = default;
     // subdivisions: cells of support / subdivisions (1 or 2; see above), kept by setBounds.
     explicit CellList(int subdivisions) : reach_(std::max(1, subdivisions)) {}
-    CellList(const Vector& lower, const Vector& upper, double support, int subdivisions = 1) {
+    CellList(const Vector& lower, const Vector& upper, Scalar support, int subdivisions = 1) {
         setBounds(lower, upper, support, subdivisions);
     }
 
-    void setBounds(const Vector& lower, const Vector& upper, double support, int subdivisions) {
+    void setBounds(const Vector& lower, const Vector& upper, Scalar support, int subdivisions) {
         reach_ = std::max(1, subdivisions);
         setBounds(lower, upper, support);
     }
-    void setBounds(const Vector& lower, const Vector& upper, double support) {
+    void setBounds(const Vector& lower, const Vector& upper, Scalar support) {
         lower_ = lower;
         cellSize_ = support / reach_;
         cellCount_ = 1;
@@ -223,7 +225,7 @@ private:
     }
 
     Vector lower_ = Vector::Zero();
-    double cellSize_ = 1;
+    Scalar cellSize_ = 1;
     int reach_ = 1;
     std::array<int, 3> cells_{1, 1, 1};
     std::size_t cellCount_ = 1;

@@ -29,6 +29,7 @@
 //    row; its source gets its share from its own pair with the ghost of the other); the
 //    fluid rows then search the whole stencil, as the forward half would miss a ghost behind.
 
+#include "core/Real.hpp"
 #include "core/ScratchBuffer.hpp"
 #include "search/CellList.hpp"
 
@@ -54,7 +55,7 @@ public:
     // The neighbours of one particle: index[k] and weight[k] for k < count.
     struct Neighbours {
         const std::uint32_t* index;
-        const double* weight;
+        const Real* weight;
         std::uint32_t count;
     };
 
@@ -84,12 +85,12 @@ public:
     // only (periodic ghosts, search/PeriodicHalo.hpp, which take their values from their
     // sources instead of computing them).
     template <int Dim, class Weight>
-    void build(const CellList<Dim>& cells, const std::vector<Eigen::Matrix<double, Dim, 1>>& positions,
-               double radius, const std::uint8_t* active, Weight&& weight, std::size_t rows = 0,
+    void build(const CellList<Dim>& cells, const std::vector<Eigen::Matrix<Real, Dim, 1>>& positions,
+               Real radius, const std::uint8_t* active, Weight&& weight, std::size_t rows = 0,
                PairStorage storage = PairStorage::bothSides) {
-        using Vector = Eigen::Matrix<double, Dim, 1>;
+        using Vector = Eigen::Matrix<Real, Dim, 1>;
         const std::size_t n = rows > 0 ? rows : positions.size();
-        const double radius2 = radius * radius;
+        const Real radius2 = radius * radius;
         storage_ = storage;
         const bool once = storage == PairStorage::once;
         // With ghosts the forward stencil would miss a ghost in the cells behind.
@@ -124,14 +125,14 @@ public:
                     // never overruns.
                     if (block.index.size() < used + length) block.grow(used + length);
                     std::uint32_t* index = block.index.data();
-                    double* distance = block.weight.data();  // r^2 until the weights replace it
+                    Real* distance = block.weight.data();  // r^2 until the weights replace it
                     if (once) {
                         // The candidate's rank is its place in the cell order, where `row` points.
                         const std::uint32_t rowRank = static_cast<std::uint32_t>(row - sortedBase);
                         if (activeI) {
                             for (std::uint32_t k = 0; k < length; ++k) {
                                 const std::uint32_t j = row[k];
-                                const double r2 = (xi - x[j]).squaredNorm();
+                                const Real r2 = (xi - x[j]).squaredNorm();
                                 index[used] = j;
                                 distance[used] = r2;
                                 used += static_cast<std::size_t>((r2 < radius2) &
@@ -140,7 +141,7 @@ public:
                         } else {
                             for (std::uint32_t k = 0; k < length; ++k) {
                                 const std::uint32_t j = row[k];
-                                const double r2 = (xi - x[j]).squaredNorm();
+                                const Real r2 = (xi - x[j]).squaredNorm();
                                 index[used] = j;
                                 distance[used] = r2;
                                 used += static_cast<std::size_t>((r2 < radius2) & (active[j] != 0));
@@ -149,7 +150,7 @@ public:
                     } else if (activeI) {
                         for (std::uint32_t k = 0; k < length; ++k) {
                             const std::uint32_t j = row[k];
-                            const double r2 = (xi - x[j]).squaredNorm();
+                            const Real r2 = (xi - x[j]).squaredNorm();
                             index[used] = j;
                             distance[used] = r2;
                             used += static_cast<std::size_t>((r2 < radius2) & (j != self));
@@ -157,7 +158,7 @@ public:
                     } else {
                         for (std::uint32_t k = 0; k < length; ++k) {
                             const std::uint32_t j = row[k];
-                            const double r2 = (xi - x[j]).squaredNorm();
+                            const Real r2 = (xi - x[j]).squaredNorm();
                             index[used] = j;
                             distance[used] = r2;
                             used += static_cast<std::size_t>((r2 < radius2) & (j != self) & (active[j] != 0));
@@ -170,33 +171,38 @@ public:
                 else if (activeI) cells.forEachCandidateRow(i, visitRow);
                 else cells.forEachActiveCandidateRow(i, visitRow);
                 count_[i] = static_cast<std::uint32_t>(used - first_[i]);
-                double* w = block.weight.data() + first_[i];
+                Real* w = block.weight.data() + first_[i];
                 squareRootsInPlace(w, count_[i]);
                 for (std::uint32_t k = 0; k < count_[i]; ++k) w[k] = weight(w[k]);
             }
         }
     }
 
-private:
     // sqrt of the kept squared distances, four at a time where AVX is there: a std::sqrt loop
     // stays scalar because of errno (-fmath-errno), and Eigen's packet sqrt is not exact
     // (Eigen 3.4 with AVX-512 uses rsqrt14 and two Newton steps). vsqrtpd is correctly
-    // rounded (IEEE 754), as std::sqrt is, so the distances are the same bit for bit.
-    static void squareRootsInPlace(double* values, std::uint32_t count) {
+    // rounded (IEEE 754), as std::sqrt is, so the distances are the same bit for bit (vsqrtps in float).
+    // Public for the on-the-fly search (search/OnTheFlyNeighbours.hpp).
+    static void squareRootsInPlace(Real* values, std::uint32_t count) {
         std::uint32_t k = 0;
 #if defined(__AVX__)
+#if defined(MENISCUS_REAL_FLOAT)
+        for (; k + 8 <= count; k += 8) _mm256_storeu_ps(values + k, _mm256_sqrt_ps(_mm256_loadu_ps(values + k)));
+#else
         for (; k + 4 <= count; k += 4) _mm256_storeu_pd(values + k, _mm256_sqrt_pd(_mm256_loadu_pd(values + k)));
+#endif
 #endif
         for (; k < count; ++k) values[k] = std::sqrt(values[k]);
     }
 
+private:
     struct Block {
         std::vector<std::uint32_t> index;
-        std::vector<double> weight;
+        std::vector<Real> weight;
         // By a quarter: the capacity is kept from step to step, so the growth factor is
         // memory held for the whole run (doubling left up to half of the list unused: 3D
         // dam break, 1,264 bytes a particle at 108k). reserve() first: resize() alone
-        // would double the capacity in libstdc++ whatever size it is asked for.
+        // would Real the capacity in libstdc++ whatever size it is asked for.
         void grow(std::size_t atLeast) {
             const std::size_t size = std::max(atLeast, index.size() + index.size() / 4);
             index.reserve(size);

@@ -18,6 +18,7 @@
 //   const NeighbourList::Neighbours list = search.of(i, scratch);
 // which stays valid until the next call with the same scratch.
 
+#include "core/Real.hpp"
 #include "search/CellList.hpp"
 #include "search/NeighbourList.hpp"
 
@@ -29,25 +30,22 @@
 #include <utility>
 #include <vector>
 
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 
 namespace meniscus {
 
 template <int Dim, class Weight>
 class OnTheFlyNeighbours {
 public:
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     // A thread's buffer for one particle's candidates; keeps its capacity between calls.
     struct Scratch {
         std::vector<std::uint32_t> index;
-        std::vector<double> weight;
+        std::vector<Real> weight;
     };
 
     // The arguments of NeighbourList::build; all are referenced, not copied, except weight.
-    OnTheFlyNeighbours(const CellList<Dim>& cells, const std::vector<Vector>& positions, double radius,
+    OnTheFlyNeighbours(const CellList<Dim>& cells, const std::vector<Vector>& positions, Real radius,
                        const std::uint8_t* active, Weight weight)
         : cells_(cells), positions_(positions), radius2_(radius * radius), active_(active),
           weight_(std::move(weight)) {}
@@ -66,11 +64,11 @@ public:
                 scratch.weight.resize(size);
             }
             std::uint32_t* index = scratch.index.data();
-            double* distance = scratch.weight.data();  // r^2 until the weights replace it
+            Real* distance = scratch.weight.data();  // r^2 until the weights replace it
             if (activeI) {
                 for (std::uint32_t k = 0; k < length; ++k) {
                     const std::uint32_t j = row[k];
-                    const double r2 = (xi - x[j]).squaredNorm();
+                    const Real r2 = (xi - x[j]).squaredNorm();
                     index[used] = j;
                     distance[used] = r2;
                     used += static_cast<std::size_t>((r2 < radius2_) & (j != self));
@@ -78,7 +76,7 @@ public:
             } else {
                 for (std::uint32_t k = 0; k < length; ++k) {
                     const std::uint32_t j = row[k];
-                    const double r2 = (xi - x[j]).squaredNorm();
+                    const Real r2 = (xi - x[j]).squaredNorm();
                     index[used] = j;
                     distance[used] = r2;
                     used += static_cast<std::size_t>((r2 < radius2_) & (j != self) & (active_[j] != 0));
@@ -86,21 +84,16 @@ public:
             }
         });
         const std::uint32_t count = static_cast<std::uint32_t>(used);
-        double* w = scratch.weight.data();
-        std::uint32_t k = 0;
-        // vsqrtpd is correctly rounded, as std::sqrt (see NeighbourList::squareRootsInPlace).
-#if defined(__AVX__)
-        for (; k + 4 <= count; k += 4) _mm256_storeu_pd(w + k, _mm256_sqrt_pd(_mm256_loadu_pd(w + k)));
-#endif
-        for (; k < count; ++k) w[k] = std::sqrt(w[k]);
-        for (k = 0; k < count; ++k) w[k] = weight_(w[k]);
+        Real* w = scratch.weight.data();
+        NeighbourList::squareRootsInPlace(w, count);
+        for (std::uint32_t k = 0; k < count; ++k) w[k] = weight_(w[k]);
         return {scratch.index.data(), w, count};
     }
 
 private:
     const CellList<Dim>& cells_;
     const std::vector<Vector>& positions_;
-    double radius2_;
+    Real radius2_;
     const std::uint8_t* active_;
     Weight weight_;
 };

@@ -19,6 +19,7 @@
 // The sums are the same terms in another order as with bothSides: equal to round-off
 // (tests/unit/testHalfNeighbourList.cpp).
 
+#include "core/Real.hpp"
 #include "search/NeighbourList.hpp"
 
 #include <omp.h>
@@ -50,10 +51,10 @@ const T* perParticleValues(const NeighbourList& list, std::size_t particleCount,
 
 // particleCount: every particle a pair can name (rows and ghosts).
 template <class T, class NeedsRow, class Pair, class Finish>
-double sumOverPairs(const NeighbourList& list, std::size_t particleCount, const T& zero, NeedsRow&& needsRow,
+Real sumOverPairs(const NeighbourList& list, std::size_t particleCount, const T& zero, NeedsRow&& needsRow,
                     Pair&& pair, Finish&& finish) {
     const std::size_t rows = list.size();
-    double largest = 0;
+    Real largest = 0;
     if (!list.eachPairOnce()) {
 #pragma omp parallel for schedule(dynamic, NeighbourList::blockSize) reduction(max : largest)
         for (std::size_t i = 0; i < rows; ++i) {
@@ -63,7 +64,7 @@ double sumOverPairs(const NeighbourList& list, std::size_t particleCount, const 
                 for (std::uint32_t k = 0; k < neighbours.count; ++k)
                     sum += pair(i, neighbours.index[k], neighbours.weight[k]).toI;
             }
-            largest = std::max(largest, finish(i, sum));
+            largest = std::max(largest, Real(finish(i, sum)));
         }
         return largest;
     }
@@ -94,7 +95,7 @@ double sumOverPairs(const NeighbourList& list, std::size_t particleCount, const 
         for (std::size_t i = 0; i < rows; ++i) {
             T total = copies[i];
             for (std::size_t t = 1; t < team; ++t) total += copies[t * particleCount + i];
-            largest = std::max(largest, finish(i, total));
+            largest = std::max(largest, Real(finish(i, total)));
         }
     }
     return largest;

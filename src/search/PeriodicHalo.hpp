@@ -13,6 +13,7 @@
 // the sweeps read from it is copied from its source (refresh) after the source's changes.
 // The same mechanism will carry the halos between MPI ranks (DESIGN.md).
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <Eigen/Core>
@@ -27,7 +28,7 @@ namespace meniscus {
 template <int Dim>
 class PeriodicHalo {
 public:
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     PeriodicHalo() = default;
     // periodic[d]: whether axis d is periodic, with the period upper[d] - lower[d].
@@ -46,7 +47,7 @@ public:
     void wrap(Vector& x) const {
         for (int d = 0; d < Dim; ++d) {
             if (!periodic_[static_cast<std::size_t>(d)]) continue;
-            const double period = upper_[d] - lower_[d];
+            const Real period = upper_[d] - lower_[d];
             while (x[d] >= upper_[d]) x[d] -= period;
             while (x[d] < lower_[d]) x[d] += period;
         }
@@ -64,7 +65,7 @@ public:
     // Wraps the real particles (all of `particles`, ghosts removed first) into the domain,
     // then appends a ghost of each one within `reach` of a periodic face, every array copied
     // from its source and the position shifted by the period.
-    void build(ParticleSet<Dim>& particles, double reach) {
+    void build(ParticleSet<Dim>& particles, Real reach) {
         removeGhosts(particles);
         realCount_ = particles.size();
         source_.clear();
@@ -93,15 +94,15 @@ public:
 private:
     // Every non-zero combination of the shifts that the particle needs: along each periodic
     // axis +L near the lower face, -L near the upper one (both for a period under 2 reach).
-    void addGhostsOf(std::uint32_t i, const Vector& x, double reach) {
-        std::array<std::array<double, 3>, Dim> options{};
+    void addGhostsOf(std::uint32_t i, const Vector& x, Real reach) {
+        std::array<std::array<Real, 3>, Dim> options{};
         std::array<int, Dim> optionCount{};
         for (int d = 0; d < Dim; ++d) {
             const auto a = static_cast<std::size_t>(d);
             options[a][0] = 0.0;
             optionCount[a] = 1;
             if (!periodic_[a]) continue;
-            const double period = upper_[d] - lower_[d];
+            const Real period = upper_[d] - lower_[d];
             if (x[d] - lower_[d] < reach) options[a][static_cast<std::size_t>(optionCount[a]++)] = period;
             if (upper_[d] - x[d] <= reach) options[a][static_cast<std::size_t>(optionCount[a]++)] = -period;
         }

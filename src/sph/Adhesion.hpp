@@ -12,6 +12,7 @@
 // prescribed (constant/boundaryProperties), so only the fluid side is applied; the reaction
 // is what the wallForce function object would have to add to measure it.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "sph/SurfaceTension.hpp"
@@ -27,10 +28,10 @@ namespace meniscus {
 
 template <int Dim>
 struct AkinciAdhesion {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     // betaOfGroup: beta per group index of constant/domain (0 for no adhesion).
-    AkinciAdhesion(std::vector<double> betaOfGroup, double support)
+    AkinciAdhesion(std::vector<Real> betaOfGroup, Real support)
         : betaOfGroup(std::move(betaOfGroup)), kernel(support) {}
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i,
@@ -39,19 +40,19 @@ struct AkinciAdhesion {
         for (std::uint32_t n = 0; n < list.count; ++n) {
             const std::uint32_t k = list.index[n];
             if (p.isFluid[k]) continue;
-            const double beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
+            const Real beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
             if (beta == 0.0) continue;
             const Vector rik = p.position[i] - p.position[k];
-            const double r = rik.norm();
-            const double A = kernel.value(r);
+            const Real r = rik.norm();
+            const Real A = kernel.value(r);
             if (A == 0.0) continue;
-            const double psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
+            const Real psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
             force -= (beta * p.mass[i] * psi * A / r) * rik;
         }
         return force;
     }
 
-    std::vector<double> betaOfGroup;
+    std::vector<Real> betaOfGroup;
     AkinciAdhesionKernel<Dim> kernel;
 };
 
@@ -59,9 +60,9 @@ struct AkinciAdhesion {
 template <int Dim>
 struct NoCohesion {
     void prepare(const ParticleSet<Dim>&, const NeighbourList&) {}
-    Eigen::Matrix<double, Dim, 1> forceOn(const ParticleSet<Dim>&, std::size_t,
+    Eigen::Matrix<Real, Dim, 1> forceOn(const ParticleSet<Dim>&, std::size_t,
                                           const NeighbourList::Neighbours&) const {
-        return Eigen::Matrix<double, Dim, 1>::Zero();
+        return Eigen::Matrix<Real, Dim, 1>::Zero();
     }
 };
 
@@ -69,11 +70,11 @@ struct NoCohesion {
 // + F_i^adhesion) / m_i for every fluid particle; returns the fluid's largest |a_i| after.
 // Only a case with a wetting entry instantiates it (SurfaceForces.hpp).
 template <int Dim, class Model>
-double addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
+Real addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                                    Model& model, const AkinciAdhesion<Dim>& adhesion) {
     model.prepare(particles, neighbours);
     return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
-        return Eigen::Matrix<double, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
+        return Eigen::Matrix<Real, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
     });
 }
 

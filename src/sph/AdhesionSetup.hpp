@@ -3,6 +3,7 @@
 // or converted from the contact angle (sph/AdhesionCalibration.hpp), and the log's account
 // of each coefficient and where it came from.
 
+#include "core/Real.hpp"
 #include "sph/Adhesion.hpp"
 #include "sph/AdhesionCalibration.hpp"
 #include "sph/AdhesionSettings.hpp"
@@ -15,15 +16,15 @@ namespace meniscus {
 
 // sigma: the surface-tension model's sigma in N/m (for a contact angle); support h_c.
 template <int Dim>
-AkinciAdhesion<Dim> makeAkinciAdhesion(const WettingSettings& wetting, double sigma, double rho0,
-                                       double support, const std::string& kernelName,
-                                       double hOverDx, std::ostream& how) {
-    std::vector<double> beta(wetting.groupCount, 0.0);
+AkinciAdhesion<Dim> makeAkinciAdhesion(const WettingSettings& wetting, Real sigma, Real rho0,
+                                       Real support, const std::string& kernelName,
+                                       Real hOverDx, std::ostream& how) {
+    std::vector<Real> beta(wetting.groupCount, 0.0);
     how << "Wetting (" << wetting.file << "): Akinci 2013 adhesion, kernel constant "
         << (Dim == 3 ? "0.007 / h_c^3.25" : "(13/1200) / h_c^2.25") << ", h_c = " << support
         << " m, Psi_k = rho0 V_k; on the fluid only (the walls are prescribed)\n";
     for (const WettingEntry& entry : wetting.walls) {
-        double& b = beta[static_cast<std::size_t>(entry.groupIndex)];
+        Real& b = beta[static_cast<std::size_t>(entry.groupIndex)];
         how << "    " << entry.group << ": beta = ";
         if (entry.beta) {
             b = *entry.beta;
@@ -33,8 +34,8 @@ AkinciAdhesion<Dim> makeAkinciAdhesion(const WettingSettings& wetting, double si
             how << ")\n";
             continue;
         }
-        const double theta = *entry.contactAngle;
-        const double estimate = youngDupreBeta(theta, sigma, rho0, support, Dim);
+        const Real theta = *entry.contactAngle;
+        const Real estimate = youngDupreBeta(theta, sigma, rho0, support, Dim);
         const AdhesionCorrection correction =
             readAdhesionCorrection(kernelName, Dim, hOverDx, theta);
         b = correction.factor * estimate;

@@ -55,6 +55,7 @@
 // would be renormalised from a half support at best and from a few particles in the outer
 // layers. The wall rows are not integrated, so this asymmetry changes no conservation.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -120,7 +121,7 @@ constexpr bool diffusesWith(bool fluidI, bool fluidJ) {
 // their current density: the solver's equation of state of the last force sweep).
 template <int Dim>
 struct DensityDiffusionInputs {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const Vector* densityGradient = nullptr;  // antuono: <grad rho>^L of every fluid particle
     const EquationOfState* eos = nullptr;     // fourtakas
     Vector gravity = Vector::Zero();          // fourtakas
@@ -141,14 +142,14 @@ struct DensityDiffusionInputs {
 template <int Dim, WallDensity Walls>
 void renormalisedDensityGradients(const ParticleSet<Dim>& particles,
                                   const NeighbourList& neighbours,
-                                  std::vector<Eigen::Matrix<double, Dim, 1>>& gradient) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    using Matrix = Eigen::Matrix<double, Dim, Dim>;
-    constexpr double minimumDeterminant = 0.01;
+                                  std::vector<Eigen::Matrix<Real, Dim, 1>>& gradient) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    using Matrix = Eigen::Matrix<Real, Dim, Dim>;
+    constexpr Real minimumDeterminant = 0.01;
     gradient.resize(particles.size());
     const Vector* position = particles.position.data();
-    const double* density = particles.density.data();
-    const double* mass = particles.mass.data();
+    const Real* density = particles.density.data();
+    const Real* mass = particles.mass.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
     Vector* gradientOut = gradient.data();
     struct Sums {
@@ -163,17 +164,17 @@ void renormalisedDensityGradients(const ParticleSet<Dim>& particles,
     const Sums zero{Vector::Zero(), Matrix::Zero()};
     // The pair's terms for each fluid side that takes it (r_ji r_ji^T = r_ij r_ij^T, and
     // (rho_i - rho_j) r_ji = (rho_j - rho_i) r_ij).
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         const bool fluidI = isFluid[i] != 0, fluidJ = isFluid[j] != 0;
         const Vector rij = position[i] - position[j];
         const Matrix outer = rij * rij.transpose();
         PairTerms<Sums> terms{zero, zero};
         if (fluidI && diffusesWith<Walls>(true, fluidJ)) {
-            const double weight = F * mass[j] / density[j];  // F_ij V_j
+            const Real weight = F * mass[j] / density[j];  // F_ij V_j
             terms.toI = {((density[j] - density[i]) * weight) * rij, -weight * outer};
         }
         if (fluidJ && diffusesWith<Walls>(true, fluidI)) {
-            const double weight = F * mass[i] / density[i];  // F_ji V_i
+            const Real weight = F * mass[i] / density[i];  // F_ji V_i
             terms.toJ = {((density[j] - density[i]) * weight) * rij, -weight * outer};
         }
         return terms;
@@ -182,13 +183,13 @@ void renormalisedDensityGradients(const ParticleSet<Dim>& particles,
                  [&](std::size_t i, const Sums& sums) {
                      if (!isFluid[i]) {
                          gradientOut[i].setZero();
-                         return 0.0;
+                         return Real(0);
                      }
-                     const double determinant = sums.moment.determinant();
+                     const Real determinant = sums.moment.determinant();
                      gradientOut[i] = std::abs(determinant) >= minimumDeterminant
                                           ? Vector(sums.moment.inverse() * sums.sum)
                                           : sums.sum;
-                     return 0.0;
+                     return Real(0);
                  });
 }
 
@@ -197,9 +198,9 @@ void renormalisedDensityGradients(const ParticleSet<Dim>& particles,
 template <int Dim, DensityDiffusionModel Model>
 class DensityDiffusionTerm {
 public:
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-    DensityDiffusionTerm(const ParticleSet<Dim>& particles, double h, double c0, double delta,
+    DensityDiffusionTerm(const ParticleSet<Dim>& particles, Real h, Real c0, Real delta,
                          const DensityDiffusionInputs<Dim>& inputs)
         : density_(particles.density.data()),
           mass_(particles.mass.data()),
@@ -224,40 +225,40 @@ public:
     // when i and j swap, rij with them): drho_i/dt gets antisymmetric * V_j, drho_j/dt
     // -antisymmetric * V_i. With generalized walls a wall particle takes the gradient of
     // the fluid particle it is paired with, whichever of the two is i.
-    double antisymmetric(std::size_t i, std::size_t j, const Vector& rij, double F) const {
-        const double rhoi = density_[i], rhoj = density_[j];
+    Real antisymmetric(std::size_t i, std::size_t j, const Vector& rij, Real F) const {
+        const Real rhoi = density_[i], rhoj = density_[j];
         if constexpr (Model == DensityDiffusionModel::antuono) {
             const Vector& gradientI = isFluid_[i] ? gradient_[i] : gradient_[j];
             const Vector& gradientJ = isFluid_[j] ? gradient_[j] : gradient_[i];
             return deltaHC0_ * (-F) * (2.0 * (rhoj - rhoi) + (gradientI + gradientJ).dot(rij));
         } else {
-            double difference = rhoj - rhoi;
+            Real difference = rhoj - rhoi;
             if constexpr (Model == DensityDiffusionModel::fourtakas) {
-                const double hydrostaticPressureDifference = -rho0G_.dot(rij);  // p^H_j - p^H_i
+                const Real hydrostaticPressureDifference = -rho0G_.dot(rij);  // p^H_j - p^H_i
                 difference -= hydrostaticPressureDifference * 0.5 *
                               (eos_->densityPerPressure(rhoi, pressure_[i]) +
                                eos_->densityPerPressure(rhoj, pressure_[j]));
             }
-            const double r2 = rij.squaredNorm();
+            const Real r2 = rij.squaredNorm();
             return 2.0 * deltaHC0_ * difference * (-r2 * F) / (r2 + eta2_);
         }
     }
 
     // The pair's term in drho_i/dt.
-    double operator()(std::size_t i, std::size_t j, const Vector& rij, double F) const {
+    Real operator()(std::size_t i, std::size_t j, const Vector& rij, Real F) const {
         return antisymmetric(i, j, rij, F) * mass_[j] / density_[j];
     }
 
 private:
-    const double* density_;
-    const double* mass_;
-    const double* pressure_;
+    const Real* density_;
+    const Real* mass_;
+    const Real* pressure_;
     const std::uint8_t* isFluid_;
     const Vector* gradient_;
     const EquationOfState* eos_;
     Vector gravity_;
     Vector rho0G_ = Vector::Zero();
-    double deltaHC0_, eta2_;
+    Real deltaHC0_, eta2_;
 };
 
 }  // namespace meniscus

@@ -22,6 +22,7 @@
 // evaluated once per particle and step (and density() once per wall particle), not per
 // pair, so the switch costs nothing measurable next to the neighbour sums.
 
+#include "core/Real.hpp"
 #include "core/Error.hpp"
 
 #include <cmath>
@@ -64,7 +65,7 @@ class EquationOfState {
 public:
     // Throws FatalError (keyword rho0, c0 or gamma) for a non-positive or non-finite rho0 or
     // c0, or a Tait exponent below 1.
-    EquationOfState(EquationOfStateModel model, double rho0, double c0, double gamma = 7.0)
+    EquationOfState(EquationOfStateModel model, Real rho0, Real c0, Real gamma = 7.0)
         : model(model), rho0(rho0), c0(c0), gamma(gamma) {
         require(rho0 > 0 && std::isfinite(rho0), "rho0",
                 "the reference density rho0 must be positive");
@@ -79,12 +80,12 @@ public:
         gammaIsSeven_ = gamma == 7.0;
     }
 
-    double pressure(double rho) const {
+    Real pressure(Real rho) const {
         switch (model) {
             case EquationOfStateModel::tait: {
-                const double ratio = rho * inverseRho0_;
+                const Real ratio = rho * inverseRho0_;
                 if (gammaIsSeven_) {  // the usual gamma = 7 without pow()
-                    const double r2 = ratio * ratio;
+                    const Real r2 = ratio * ratio;
                     return stiffness_ * (r2 * r2 * r2 * ratio - 1.0);
                 }
                 return stiffness_ * (std::pow(ratio, gamma) - 1.0);
@@ -94,11 +95,11 @@ public:
             case EquationOfStateModel::idealGas:
                 return c0Squared_ * rho;
         }
-        return 0.0;
+        return Real(0);
     }
 
     // The inverse of pressure(): the density at pressure p.
-    double density(double p) const {
+    Real density(Real p) const {
         switch (model) {
             case EquationOfStateModel::tait:
                 return rho0 * std::pow(1.0 + p / stiffness_, 1.0 / gamma);
@@ -112,26 +113,26 @@ public:
 
     // drho/dp = 1 / c^2 at the state (rho, p = pressure(rho)), from both so that Tait needs
     // no pow(): dp/drho = gamma B (rho / rho0)^gamma / rho = gamma (B + p) / rho.
-    double densityPerPressure(double rho, double p) const {
+    Real densityPerPressure(Real rho, Real p) const {
         if (model == EquationOfStateModel::tait) return rho / (gamma * (stiffness_ + p));
         return inverseC0Squared_;
     }
 
     // p(rho0): 0 for tait and linear, rho0 c0^2 for idealGas.
-    double backgroundPressure() const {
+    Real backgroundPressure() const {
         return model == EquationOfStateModel::idealGas ? rho0 * c0Squared_ : 0.0;
     }
-    double soundSpeed() const { return c0; }
+    Real soundSpeed() const { return c0; }
 
     EquationOfStateModel model;
-    double rho0, c0, gamma;
+    Real rho0, c0, gamma;
 
 private:
     static void require(bool ok, const char* keyword, const std::string& message) {
         if (!ok) throw FatalError(message, SourceLocation{}, keyword);
     }
 
-    double c0Squared_ = 0, inverseC0Squared_ = 0, stiffness_ = 0, inverseRho0_ = 0;
+    Real c0Squared_ = 0, inverseC0Squared_ = 0, stiffness_ = 0, inverseRho0_ = 0;
     bool gammaIsSeven_ = false;
 };
 

@@ -55,6 +55,7 @@
 // for a linear field); the normal n_w is the direction of x~_f - x_w (for a plane wall the
 // tangential parts of the sum cancel). doc/design-decisions.md has the derivation.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "sph/EquationOfState.hpp"
@@ -69,7 +70,7 @@ enum class WallSlip { noSlip, freeSlip, navierSlip };
 
 struct WallSlipCondition {
     WallSlip slip = WallSlip::noSlip;
-    double slipLength = 0;  // b in m, navierSlip only
+    Real slipLength = 0;  // b in m, navierSlip only
 };
 
 // What the wall-velocity extrapolation needs and where it writes: per group (indexed by the
@@ -78,20 +79,20 @@ struct WallSlipCondition {
 template <int Dim>
 struct WallVelocityOutput {
     const WallSlipCondition* conditions = nullptr;
-    Eigen::Matrix<double, Dim, 1>* viscousVelocity = nullptr;
+    Eigen::Matrix<Real, Dim, 1>* viscousVelocity = nullptr;
     // Per group, the angular velocity (rad/s, a vector along the axis) of rotating walls;
     // nullptr: no wall rotates.
-    const Eigen::Vector3d* groupAngularVelocity = nullptr;
+    const Eigen::Matrix<Real, 3, 1>* groupAngularVelocity = nullptr;
 };
 
 // The velocity of a rigid body at x + offset, from its velocity u at x and its angular
 // velocity omega: u + omega x offset (in 2D omega is along z).
 template <int Dim>
-Eigen::Matrix<double, Dim, 1> rigidVelocityAt(const Eigen::Matrix<double, Dim, 1>& u, const Eigen::Vector3d& omega,
-                                              const Eigen::Matrix<double, Dim, 1>& offset) {
-    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+Eigen::Matrix<Real, Dim, 1> rigidVelocityAt(const Eigen::Matrix<Real, Dim, 1>& u, const Eigen::Matrix<Real, 3, 1>& omega,
+                                              const Eigen::Matrix<Real, Dim, 1>& offset) {
+    Eigen::Matrix<Real, 3, 1> r = Eigen::Matrix<Real, 3, 1>::Zero();
     r.template head<Dim>() = offset;
-    const Eigen::Vector3d turn(omega.y() * r.z() - omega.z() * r.y(), omega.z() * r.x() - omega.x() * r.z(),
+    const Eigen::Matrix<Real, 3, 1> turn(omega.y() * r.z() - omega.z() * r.y(), omega.z() * r.x() - omega.x() * r.z(),
                                omega.x() * r.y() - omega.y() * r.x());
     return u + turn.template head<Dim>();
 }
@@ -99,20 +100,20 @@ Eigen::Matrix<double, Dim, 1> rigidVelocityAt(const Eigen::Matrix<double, Dim, 1
 // u_w of the viscous term from u_prescribed (the wall's velocity) and the Shepard sums (see
 // the head of the file): u~ = sumVelocityW / sumW, x~_f - x_w = -sumRW / sumW.
 template <int Dim>
-Eigen::Matrix<double, Dim, 1> viscousWallVelocity(const Eigen::Matrix<double, Dim, 1>& prescribed,
-                                                   const Eigen::Matrix<double, Dim, 1>& extrapolated,
-                                                   const Eigen::Matrix<double, Dim, 1>& towardsFluid,
+Eigen::Matrix<Real, Dim, 1> viscousWallVelocity(const Eigen::Matrix<Real, Dim, 1>& prescribed,
+                                                   const Eigen::Matrix<Real, Dim, 1>& extrapolated,
+                                                   const Eigen::Matrix<Real, Dim, 1>& towardsFluid,
                                                    const WallSlipCondition& condition) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const Vector noSlip = 2.0 * prescribed - extrapolated;  // Adami 2012, eq. 22
     if (condition.slip == WallSlip::noSlip) return noSlip;
-    const double distance = towardsFluid.norm();
+    const Real distance = towardsFluid.norm();
     if (!(distance > 0)) return noSlip;
     const Vector normal = towardsFluid / distance;
     const Vector normalPart = noSlip.dot(normal) * normal;
     const Vector tangential = extrapolated - extrapolated.dot(normal) * normal;
     if (condition.slip == WallSlip::freeSlip) return normalPart + tangential;
-    const double d = 0.5 * distance, b = condition.slipLength;
+    const Real d = 0.5 * distance, b = condition.slipLength;
     const Vector prescribedTangential = prescribed - prescribed.dot(normal) * normal;
     return normalPart + (2.0 * d * prescribedTangential + (b - d) * tangential) / (d + b);
 }
@@ -126,19 +127,19 @@ Eigen::Matrix<double, Dim, 1> viscousWallVelocity(const Eigen::Matrix<double, Di
 template <int Dim, class Kernel>
 void extrapolateWallPressure(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                              const Kernel& kernel, const EquationOfState& eos,
-                             const Eigen::Matrix<double, Dim, 1>& gravity,
+                             const Eigen::Matrix<Real, Dim, 1>& gravity,
                              const WallVelocityOutput<Dim>& wallVelocity = {},
-                             const Eigen::Matrix<double, Dim, 1>* wallAcceleration = nullptr) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+                             const Eigen::Matrix<Real, Dim, 1>* wallAcceleration = nullptr) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = neighbours.size();  // the rows: periodic ghosts have none
     const Vector* position = particles.position.data();
     const Vector* velocity = particles.velocity.data();
     const std::int32_t* group = particles.group.data();
     const bool withVelocity = wallVelocity.viscousVelocity != nullptr;
-    const double* density = particles.density.data();
+    const Real* density = particles.density.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
-    double* pressure = particles.pressure.data();
-    double* wallDensity = particles.density.data();
+    Real* pressure = particles.pressure.data();
+    Real* wallDensity = particles.density.data();
     // (g - a_w) of Adami 2012, eq. 28: a_w per particle (`wallAcceleration`, read for the wall
     // particles; nullptr: every wall fixed or at constant velocity, a_w = 0).
 
@@ -148,14 +149,14 @@ void extrapolateWallPressure(ParticleSet<Dim>& particles, const NeighbourList& n
     for (std::size_t w = 0; w < n; ++w) {
         if (isFluid[w]) continue;
         const Vector xw = position[w];
-        double sumW = 0, sumPressureW = 0;
+        Real sumW = 0, sumPressureW = 0;
         Vector sumDensityRW = Vector::Zero(), sumVelocityW = Vector::Zero(), sumRW = Vector::Zero();
         const NeighbourList::Neighbours list = neighbours.of(w);
         for (std::uint32_t k = 0; k < list.count; ++k) {
             const std::uint32_t f = list.index[k];
             if (!isFluid[f]) continue;  // never in a wall's row today; robust if that changes
             const Vector rwf = xw - position[f];
-            const double W = kernel.value(rwf.norm());
+            const Real W = kernel.value(rwf.norm());
             sumW += W;
             sumPressureW += pressure[f] * W;
             sumDensityRW += (density[f] * W) * rwf;
@@ -167,8 +168,8 @@ void extrapolateWallPressure(ParticleSet<Dim>& particles, const NeighbourList& n
         if (sumW > 0) {
             const Vector effectiveGravity =
                 wallAcceleration ? Vector(gravity - wallAcceleration[w]) : gravity;
-            const double p =
-                std::max(0.0, (sumPressureW + effectiveGravity.dot(sumDensityRW)) / sumW);
+            const Real p =
+                std::max(Real(0), (sumPressureW + effectiveGravity.dot(sumDensityRW)) / sumW);
             pressure[w] = p;
             wallDensity[w] = eos.density(p);
             if (withVelocity) {

@@ -5,6 +5,7 @@
 // added to both particles, through per-thread sums: the solver's list). The enabled terms are
 // template parameters: a run pays only for what it uses.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -20,12 +21,12 @@
 namespace meniscus {
 
 struct InteractionParameters {
-    double h = 0;
-    double c0 = 0;
-    double artificialAlpha = 0;  // Monaghan's alpha
-    double nu = 0;               // kinematic viscosity of the laminar term, m^2/s
-    double laminarEta2 = 0;      // eta^2 of the laminar term's r^2 + eta^2 (Morris: 0.01 h^2)
-    double diffusionDelta = 0;   // the delta of density diffusion (sph/DensityDiffusion.hpp)
+    Real h = 0;
+    Real c0 = 0;
+    Real artificialAlpha = 0;  // Monaghan's alpha
+    Real nu = 0;               // kinematic viscosity of the laminar term, m^2/s
+    Real laminarEta2 = 0;      // eta^2 of the laminar term's r^2 + eta^2 (Morris: 0.01 h^2)
+    Real diffusionDelta = 0;   // the delta of density diffusion (sph/DensityDiffusion.hpp)
     DensityDiffusionModel diffusionModel = DensityDiffusionModel::none;
 };
 
@@ -95,7 +96,7 @@ template <int Dim, DensityDiffusionModel Diffusion, WallDensity Walls = WallDens
 void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                   const InteractionParameters& parameters,
                   const DensityDiffusionInputs<Dim>& inputs = {}) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     // The diffusion term only exists for a model: `none` instantiates no diffusion code.
     struct NoDiffusion {};
     using Term = std::conditional_t<Diffusion == DensityDiffusionModel::none, NoDiffusion,
@@ -107,27 +108,27 @@ void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
 
     const Vector* position = particles.position.data();
     const Vector* velocity = particles.velocity.data();
-    const double* mass = particles.mass.data();
-    [[maybe_unused]] const double* density = particles.density.data();
+    const Real* mass = particles.mass.data();
+    [[maybe_unused]] const Real* density = particles.density.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
-    double* densityRate = particles.densityRate.data();
+    Real* densityRate = particles.densityRate.data();
     // V_j = m_j / rho_j of the diffusion term, once per particle and sweep: no division by a
     // particle's value in a pair (benchmarks/results/throughput.md, session 6).
-    [[maybe_unused]] const double* volume = nullptr;
+    [[maybe_unused]] const Real* volume = nullptr;
     if constexpr (Diffusion != DensityDiffusionModel::none)
-        volume = perParticleValues<double>(neighbours, particles.size(),
+        volume = perParticleValues<Real>(neighbours, particles.size(),
                                            [&](std::size_t i) { return mass[i] / density[i]; });
 
     // The pair's continuity terms, m_j u_ij . grad_i W_ij for i and m_i u_ji . grad_j W_ji
     // (the same dot product) for j, and its diffusion, antisymmetric in i and j
     // (DensityDiffusionTerm::antisymmetric).
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         const Vector rij = position[i] - position[j];
-        const double uDotGradW = (velocity[i] - velocity[j]).dot(rij * F);
-        PairTerms<double> terms{mass[j] * uDotGradW, mass[i] * uDotGradW};
+        const Real uDotGradW = (velocity[i] - velocity[j]).dot(rij * F);
+        PairTerms<Real> terms{mass[j] * uDotGradW, mass[i] * uDotGradW};
         if constexpr (Diffusion != DensityDiffusionModel::none) {
             if (diffusesWith<Walls>(isFluid[i] != 0, isFluid[j] != 0)) {
-                const double common = diffusion.antisymmetric(i, j, rij, F);
+                const Real common = diffusion.antisymmetric(i, j, rij, F);
                 terms.toI += common * volume[j];
                 terms.toJ -= common * volume[i];
             }
@@ -135,15 +136,15 @@ void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
         return terms;
     };
     const auto integrated = [&](std::size_t i) { return Walls == WallDensity::continuity || isFluid[i] != 0; };
-    sumOverPairs(neighbours, particles.size(), 0.0, integrated, pair, [&](std::size_t i, double rate) {
+    sumOverPairs(neighbours, particles.size(), Real(0), integrated, pair, [&](std::size_t i, Real rate) {
         densityRate[i] = integrated(i) ? rate : 0.0;
-        return 0.0;
+        return Real(0);
     });
 }
 
 // The largest acceleration of the fluid particles, for the time step.
 struct MotionBounds {
-    double maxAcceleration = 0;
+    Real maxAcceleration = 0;
 };
 
 // `bodyAcceleration`: gravity plus the constant body force (constant/bodyForce).
@@ -152,19 +153,19 @@ struct MotionBounds {
 template <int Dim, bool ArtificialViscosity, bool LaminarViscosity = false>
 MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                            const InteractionParameters& parameters,
-                           const Eigen::Matrix<double, Dim, 1>& bodyAcceleration,
-                           const Eigen::Matrix<double, Dim, 1>* wallVelocity = nullptr) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    [[maybe_unused]] const double nu = parameters.nu;
-    [[maybe_unused]] const double eta2 = 0.01 * parameters.h * parameters.h;
-    [[maybe_unused]] const double laminarEta2 = parameters.laminarEta2;
-    [[maybe_unused]] const double viscosityFactor = parameters.artificialAlpha * parameters.c0 * parameters.h;
+                           const Eigen::Matrix<Real, Dim, 1>& bodyAcceleration,
+                           const Eigen::Matrix<Real, Dim, 1>* wallVelocity = nullptr) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    [[maybe_unused]] const Real nu = parameters.nu;
+    [[maybe_unused]] const Real eta2 = 0.01 * parameters.h * parameters.h;
+    [[maybe_unused]] const Real laminarEta2 = parameters.laminarEta2;
+    [[maybe_unused]] const Real viscosityFactor = parameters.artificialAlpha * parameters.c0 * parameters.h;
 
     const Vector* position = particles.position.data();
     const Vector* velocity = particles.velocity.data();
-    const double* density = particles.density.data();
-    const double* pressure = particles.pressure.data();
-    const double* mass = particles.mass.data();
+    const Real* density = particles.density.data();
+    const Real* pressure = particles.pressure.data();
+    const Real* mass = particles.mass.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
     Vector* acceleration = particles.acceleration.data();
     [[maybe_unused]] const Vector* viscousWallVelocity = wallVelocity ? wallVelocity : velocity;
@@ -173,19 +174,19 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
     // division by rho_ij (artificial viscosity) and by r^2 + eta^2 remain: they belong to
     // the pair.
     struct PressureTerms {
-        double pressureTerm;      // p / rho^2
-        double wallPressureTerm;  // max(p, 0) / rho^2
+        Real pressureTerm;      // p / rho^2
+        Real wallPressureTerm;  // max(p, 0) / rho^2
     };
     struct PressureAndDensityTerms : PressureTerms {
-        double inverseDensity;
-        double unused;  // 32 bytes: two to a cache line
+        Real inverseDensity;
+        Real unused;  // 32 bytes: two to a cache line
     };
     using ParticleTerms = std::conditional_t<LaminarViscosity, PressureAndDensityTerms, PressureTerms>;
     const ParticleTerms* terms = perParticleValues<ParticleTerms>(neighbours, particles.size(), [&](std::size_t i) {
-        const double rho = density[i];
+        const Real rho = density[i];
         ParticleTerms values{};
         values.pressureTerm = pressure[i] / (rho * rho);
-        values.wallPressureTerm = std::max(0.0, pressure[i]) / (rho * rho);
+        values.wallPressureTerm = std::max(Real(0), pressure[i]) / (rho * rho);
         if constexpr (LaminarViscosity) values.inverseDensity = 1.0 / rho;
         return values;
     });
@@ -197,18 +198,18 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
     // a surface particle of the 2D dam break at L/50 was drawn 0.005 m into the left wall at
     // t = 0.6 s (p_i = -381 Pa, u_x = -0.18 m/s) and stayed there; with it, no crossing in the
     // run. Walls are fixed: their terms are computed and dropped (finish).
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         const Vector rij = position[i] - position[j];
         const Vector gradW = rij * F;
         const ParticleTerms& particleI = terms[i];
         const ParticleTerms& particleJ = terms[j];
         const bool fluidI = isFluid[i] != 0, fluidJ = isFluid[j] != 0;
-        const double termI = fluidI && !fluidJ ? particleI.wallPressureTerm : particleI.pressureTerm;
-        const double termJ = fluidJ && !fluidI ? particleJ.wallPressureTerm : particleJ.pressureTerm;
-        double factor = termI + termJ;
+        const Real termI = fluidI && !fluidJ ? particleI.wallPressureTerm : particleI.pressureTerm;
+        const Real termJ = fluidJ && !fluidI ? particleJ.wallPressureTerm : particleJ.pressureTerm;
+        Real factor = termI + termJ;
         if constexpr (ArtificialViscosity) {
             // One division: mu_ij / rho_ij = h u.r / ((r^2 + 0.01 h^2) (rho_i + rho_j) / 2).
-            const double uDotR = (velocity[i] - velocity[j]).dot(rij);
+            const Real uDotR = (velocity[i] - velocity[j]).dot(rij);
             if (uDotR < 0.0)
                 factor -= viscosityFactor * uDotR /
                           ((rij.squaredNorm() + eta2) * (0.5 * (density[i] + density[j])));
@@ -218,9 +219,9 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
             // u_j of a wall particle: the velocity it shows the viscous term.
             const Vector ui = fluidI ? velocity[i] : viscousWallVelocity[i];
             const Vector uj = fluidJ ? velocity[j] : viscousWallVelocity[j];
-            const double r2 = rij.squaredNorm();
+            const Real r2 = rij.squaredNorm();
             // (rho_i + rho_j) / (rho_i rho_j) = 1 / rho_i + 1 / rho_j.
-            const double common =
+            const Real common =
                 nu * (particleI.inverseDensity + particleJ.inverseDensity) * F * r2 / (r2 + laminarEta2);
             const Vector uij = ui - uj;
             sums.toI += (mass[j] * common) * uij;
@@ -230,11 +231,11 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
     };
     // The maximum is taken here, while the values are in cache, instead of in a pass of its own.
     const auto fluid = [&](std::size_t i) { return isFluid[i] != 0; };
-    const double maxAcceleration2 =
+    const Real maxAcceleration2 =
         sumOverPairs(neighbours, particles.size(), Vector::Zero().eval(), fluid, pair, [&](std::size_t i, const Vector& sum) {
             if (!isFluid[i]) {
                 acceleration[i].setZero();
-                return 0.0;
+                return Real(0);
             }
             acceleration[i] = sum + bodyAcceleration;
             return acceleration[i].squaredNorm();
@@ -262,22 +263,22 @@ struct WallCrossings {
 
 template <int Dim>
 WallCrossings fluidInsideWalls(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
-                               double spacing) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+                               Real spacing) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = neighbours.size();
-    const double halfSpacing = 0.5 * spacing;
+    const Real halfSpacing = 0.5 * spacing;
     const std::uint8_t* isFluid = particles.isFluid.data();
     std::vector<std::uint8_t> inside(n, 0);
-    // Counts per particle of the wall cells it is in (a double: the sums' type).
-    const auto pair = [&](std::size_t i, std::uint32_t j, double) {
+    // Counts per particle of the wall cells it is in (a Real: the sums' type).
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real) {
         const Vector rij = particles.position[i] - particles.position[j];
-        const double in = isFluid[i] != isFluid[j] && rij.cwiseAbs().maxCoeff() < halfSpacing ? 1.0 : 0.0;
-        return PairTerms<double>{isFluid[i] ? in : 0.0, isFluid[j] ? in : 0.0};
+        const Real in = isFluid[i] != isFluid[j] && rij.cwiseAbs().maxCoeff() < halfSpacing ? Real(1) : Real(0);
+        return PairTerms<Real>{isFluid[i] ? in : Real(0), isFluid[j] ? in : Real(0)};
     };
-    sumOverPairs(neighbours, particles.size(), 0.0, [&](std::size_t i) { return isFluid[i] != 0; }, pair,
-                 [&](std::size_t i, double cells) {
+    sumOverPairs(neighbours, particles.size(), Real(0), [&](std::size_t i) { return isFluid[i] != 0; }, pair,
+                 [&](std::size_t i, Real cells) {
                      inside[i] = isFluid[i] && cells > 0;
-                     return 0.0;
+                     return Real(0);
                  });
     std::size_t count = 0, first = n;
     for (std::size_t i = 0; i < n; ++i) {
@@ -291,7 +292,7 @@ WallCrossings fluidInsideWalls(const ParticleSet<Dim>& particles, const Neighbou
 // F(r) = dW/dr / r, the weight of the neighbour list (grad_i W_ij = F(r_ij) r_ij).
 template <class Kernel>
 auto gradientWeight(const Kernel& kernel) {
-    return [kernel](double r) { return kernel.derivative(r) / r; };
+    return [kernel](Real r) { return kernel.derivative(r) / r; };
 }
 
 }  // namespace meniscus

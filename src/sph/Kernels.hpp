@@ -5,6 +5,7 @@
 // that sizes anything by the support (search cells, wall layers) must ask the kernel.
 // Chosen by name in system/sphSchemes (`kernel`).
 
+#include "core/Real.hpp"
 #include "core/Error.hpp"
 
 #include <numbers>
@@ -21,35 +22,35 @@ namespace meniscus {
 template <int Dim>
 struct CubicSpline {
     static constexpr const char* name = "cubicSpline";
-    static constexpr double supportFactor = 2.0;
+    static constexpr Real supportFactor = 2.0;
 
-    explicit CubicSpline(double h)
+    explicit CubicSpline(Real h)
         : h(h), inverseH(1.0 / h),
           sigma(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
                          : 1.0 / (std::numbers::pi * h * h * h)) {}
 
-    double value(double r) const {
-        const double q = r * inverseH;
+    Real value(Real r) const {
+        const Real q = r * inverseH;
         if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
         if (q < 2.0) {
-            const double t = 2.0 - q;
+            const Real t = 2.0 - q;
             return 0.25 * sigma * t * t * t;
         }
-        return 0.0;
+        return Real(0);
     }
     // dW/dr
-    double derivative(double r) const {
-        const double q = r * inverseH;
+    Real derivative(Real r) const {
+        const Real q = r * inverseH;
         if (q < 1.0) return sigma * inverseH * (-3.0 * q + 2.25 * q * q);
         if (q < 2.0) {
-            const double t = 2.0 - q;
+            const Real t = 2.0 - q;
             return -0.75 * sigma * inverseH * t * t;
         }
-        return 0.0;
+        return Real(0);
     }
-    double support() const { return supportFactor * h; }
+    Real support() const { return supportFactor * h; }
 
-    double h, inverseH, sigma;
+    Real h, inverseH, sigma;
 };
 
 // Wendland C2 (Wendland 1995, Adv. Comput. Math. 4:389; scaled to support 2h as in
@@ -58,30 +59,30 @@ struct CubicSpline {
 template <int Dim>
 struct WendlandC2 {
     static constexpr const char* name = "wendlandC2";
-    static constexpr double supportFactor = 2.0;
+    static constexpr Real supportFactor = 2.0;
 
-    explicit WendlandC2(double h)
+    explicit WendlandC2(Real h)
         : h(h), inverseH(1.0 / h),
           alpha(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
                          : 21.0 / (16.0 * std::numbers::pi * h * h * h)) {}
 
-    double value(double r) const {
-        const double q = r * inverseH;
-        if (q >= 2.0) return 0.0;
-        const double t = 1.0 - 0.5 * q;
-        const double t2 = t * t;
+    Real value(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 2.0) return Real(0);
+        const Real t = 1.0 - 0.5 * q;
+        const Real t2 = t * t;
         return alpha * t2 * t2 * (2.0 * q + 1.0);
     }
     // dW/dr = alpha / h * (-5 q) (1 - q/2)^3
-    double derivative(double r) const {
-        const double q = r * inverseH;
-        if (q >= 2.0) return 0.0;
-        const double t = 1.0 - 0.5 * q;
+    Real derivative(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 2.0) return Real(0);
+        const Real t = 1.0 - 0.5 * q;
         return -5.0 * alpha * inverseH * q * t * t * t;
     }
-    double support() const { return supportFactor * h; }
+    Real support() const { return supportFactor * h; }
 
-    double h, inverseH, alpha;
+    Real h, inverseH, alpha;
 };
 
 // Quintic spline (Morris, Fox & Zhu 1997, J. Comput. Phys. 136:214; Schoenberg's M6
@@ -95,40 +96,40 @@ struct WendlandC2 {
 template <int Dim>
 struct QuinticSpline {
     static constexpr const char* name = "quinticSpline";
-    static constexpr double supportFactor = 3.0;
+    static constexpr Real supportFactor = 3.0;
 
-    explicit QuinticSpline(double h)
+    explicit QuinticSpline(Real h)
         : h(h), inverseH(1.0 / h),
           sigma(Dim == 2 ? 7.0 / (478.0 * std::numbers::pi * h * h)
                          : 1.0 / (120.0 * std::numbers::pi * h * h * h)) {}
 
-    double value(double r) const {
-        const double q = r * inverseH;
-        if (q >= 3.0) return 0.0;
-        double w = pow5(3.0 - q);
+    Real value(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 3.0) return Real(0);
+        Real w = pow5(3.0 - q);
         if (q < 2.0) w -= 6.0 * pow5(2.0 - q);
         if (q < 1.0) w += 15.0 * pow5(1.0 - q);
         return sigma * w;
     }
     // dW/dr = -5 sigma / h [(3-q)^4 - 6 (2-q)^4 + 15 (1-q)^4], the same pieces.
-    double derivative(double r) const {
-        const double q = r * inverseH;
-        if (q >= 3.0) return 0.0;
-        double d = pow4(3.0 - q);
+    Real derivative(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 3.0) return Real(0);
+        Real d = pow4(3.0 - q);
         if (q < 2.0) d -= 6.0 * pow4(2.0 - q);
         if (q < 1.0) d += 15.0 * pow4(1.0 - q);
         return -5.0 * sigma * inverseH * d;
     }
-    double support() const { return supportFactor * h; }
+    Real support() const { return supportFactor * h; }
 
-    double h, inverseH, sigma;
+    Real h, inverseH, sigma;
 
 private:
-    static double pow4(double t) {
-        const double t2 = t * t;
+    static Real pow4(Real t) {
+        const Real t2 = t * t;
         return t2 * t2;
     }
-    static double pow5(double t) { return pow4(t) * t; }
+    static Real pow5(Real t) { return pow4(t) * t; }
 };
 
 // Wendland C4 (Wendland 1995, Adv. Comput. Math. 4:389, psi_{3,2} = (1-x)^6 (35x^2 + 18x + 3);
@@ -141,31 +142,31 @@ private:
 template <int Dim>
 struct WendlandC4 {
     static constexpr const char* name = "wendlandC4";
-    static constexpr double supportFactor = 2.0;
+    static constexpr Real supportFactor = 2.0;
 
-    explicit WendlandC4(double h)
+    explicit WendlandC4(Real h)
         : h(h), inverseH(1.0 / h),
           alpha(Dim == 2 ? 9.0 / (4.0 * std::numbers::pi * h * h)
                          : 495.0 / (256.0 * std::numbers::pi * h * h * h)) {}
 
-    double value(double r) const {
-        const double q = r * inverseH;
-        if (q >= 2.0) return 0.0;
-        const double t = 1.0 - 0.5 * q;
-        const double t3 = t * t * t;
+    Real value(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 2.0) return Real(0);
+        const Real t = 1.0 - 0.5 * q;
+        const Real t3 = t * t * t;
         return alpha * t3 * t3 * ((35.0 / 12.0 * q + 3.0) * q + 1.0);
     }
     // dW/dr = alpha / h * (-7/3) q (5q + 2) (1 - q/2)^5 (differentiating the product above).
-    double derivative(double r) const {
-        const double q = r * inverseH;
-        if (q >= 2.0) return 0.0;
-        const double t = 1.0 - 0.5 * q;
-        const double t2 = t * t;
+    Real derivative(Real r) const {
+        const Real q = r * inverseH;
+        if (q >= 2.0) return Real(0);
+        const Real t = 1.0 - 0.5 * q;
+        const Real t2 = t * t;
         return -7.0 / 3.0 * alpha * inverseH * q * (5.0 * q + 2.0) * t2 * t2 * t;
     }
-    double support() const { return supportFactor * h; }
+    Real support() const { return supportFactor * h; }
 
-    double h, inverseH, alpha;
+    Real h, inverseH, alpha;
 };
 
 // Calls visitor(std::type_identity<Kernel>{}) with the kernel type of that name, so that
@@ -190,7 +191,7 @@ inline const std::vector<std::string>& kernelNames() {
 
 // The support radius in smoothing lengths (support = supportFactor * h) of a kernel named
 // in sphSchemes; the same in 2D and 3D.
-inline double kernelSupportFactor(const std::string& name) {
+inline Real kernelSupportFactor(const std::string& name) {
     return visitKernel<3>(name, []<class Kernel>(std::type_identity<Kernel>) { return Kernel::supportFactor; });
 }
 

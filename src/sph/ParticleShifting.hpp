@@ -45,6 +45,7 @@
 // list) and added in the next drift: it depends on the positions and densities only, so a
 // restart recomputes it exactly.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -65,11 +66,11 @@ enum class ShiftingRegion : std::uint8_t { interior, vicinity, surface, isolated
 // log, the tests and the output.
 template <int Dim>
 struct ShiftingSurface {
-    static constexpr double surfaceEigenvalue = 0.75;   // Marrone et al. 2010
-    static constexpr double isolatedEigenvalue = 0.4;   // Sun et al. 2017
-    static constexpr double minimumDeterminant = 0.01;  // as renormalisedDensityGradients
-    std::vector<double> lambda;                          // smallest eigenvalue of B_i
-    std::vector<Eigen::Matrix<double, Dim, 1>> normal;   // outward unit normal (surface and vicinity)
+    static constexpr Real surfaceEigenvalue = 0.75;   // Marrone et al. 2010
+    static constexpr Real isolatedEigenvalue = 0.4;   // Sun et al. 2017
+    static constexpr Real minimumDeterminant = 0.01;  // as renormalisedDensityGradients
+    std::vector<Real> lambda;                          // smallest eigenvalue of B_i
+    std::vector<Eigen::Matrix<Real, Dim, 1>> normal;   // outward unit normal (surface and vicinity)
     std::vector<ShiftingRegion> region;
     std::vector<std::uint8_t> onSurface;  // surface or isolated fluid, for the vicinity pass (kept: no allocation per step)
 };
@@ -79,23 +80,23 @@ struct ShiftingSurface {
 // Not Eigen's SelfAdjointEigenSolver: its AVX-512 path trips gcc 12's maybe-uninitialized
 // warning, an error in this build.
 template <int Dim>
-double smallestEigenvalue(const Eigen::Matrix<double, Dim, Dim>& a) {
+Real smallestEigenvalue(const Eigen::Matrix<Real, Dim, Dim>& a) {
     if constexpr (Dim == 1) {
         return a(0, 0);
     } else if constexpr (Dim == 2) {
-        const double mean = 0.5 * (a(0, 0) + a(1, 1)), half = 0.5 * (a(0, 0) - a(1, 1));
-        const double offDiagonal = 0.5 * (a(0, 1) + a(1, 0));
+        const Real mean = 0.5 * (a(0, 0) + a(1, 1)), half = 0.5 * (a(0, 0) - a(1, 1));
+        const Real offDiagonal = 0.5 * (a(0, 1) + a(1, 0));
         return mean - std::sqrt(half * half + offDiagonal * offDiagonal);
     } else {
-        const Eigen::Matrix3d s = 0.5 * (a + a.transpose());
-        const double offDiagonal = s(0, 1) * s(0, 1) + s(0, 2) * s(0, 2) + s(1, 2) * s(1, 2);
-        const double q = s.trace() / 3.0;
-        const double p2 = (s(0, 0) - q) * (s(0, 0) - q) + (s(1, 1) - q) * (s(1, 1) - q) +
+        const Eigen::Matrix<Real, 3, 3> s = 0.5 * (a + a.transpose());
+        const Real offDiagonal = s(0, 1) * s(0, 1) + s(0, 2) * s(0, 2) + s(1, 2) * s(1, 2);
+        const Real q = s.trace() / 3.0;
+        const Real p2 = (s(0, 0) - q) * (s(0, 0) - q) + (s(1, 1) - q) * (s(1, 1) - q) +
                           (s(2, 2) - q) * (s(2, 2) - q) + 2.0 * offDiagonal;
         if (!(p2 > 0)) return q;  // a multiple of the identity
-        const double p = std::sqrt(p2 / 6.0);
-        const double r = std::clamp(((s - q * Eigen::Matrix3d::Identity()) / p).determinant() / 2.0, -1.0, 1.0);
-        const double phi = std::acos(r) / 3.0;
+        const Real p = std::sqrt(p2 / 6.0);
+        const Real r = std::clamp(((s - q * Eigen::Matrix<Real, 3, 3>::Identity()) / p).determinant() / 2.0, -1.0, 1.0);
+        const Real phi = std::acos(r) / 3.0;
         return q + 2.0 * p * std::cos(phi + 2.0 * std::numbers::pi / 3.0);
     }
 }
@@ -112,32 +113,32 @@ struct NoGhostRefresh {
 // (PeriodicHalo::refresh), for the vicinity pass.
 template <int Dim, class Kernel, class RefreshGhosts = NoGhostRefresh>
 void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Kernel& kernel,
-                    double spacing, double courant, double mach,
-                    std::vector<Eigen::Matrix<double, Dim, 1>>& shift, ShiftingSurface<Dim>* surface = nullptr,
+                    Real spacing, Real courant, Real mach,
+                    std::vector<Eigen::Matrix<Real, Dim, 1>>& shift, ShiftingSurface<Dim>* surface = nullptr,
                     RefreshGhosts refreshGhosts = {}) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    using Matrix = Eigen::Matrix<double, Dim, Dim>;
-    constexpr double R = 0.2;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    using Matrix = Eigen::Matrix<Real, Dim, Dim>;
+    constexpr Real R = 0.2;
     shift.resize(particles.size());
-    const double support = kernel.support();
-    const double coefficient = courant * mach * support * support;
-    const double inverseReference = 1.0 / kernel.value(spacing);
+    const Real support = kernel.support();
+    const Real coefficient = courant * mach * support * support;
+    const Real inverseReference = 1.0 / kernel.value(spacing);
     const Vector* position = particles.position.data();
-    const double* mass = particles.mass.data();
-    const double* density = particles.density.data();
+    const Real* mass = particles.mass.data();
+    const Real* density = particles.density.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
     const auto fluid = [&](std::size_t i) { return isFluid[i] != 0; };
     // [1 + R (W/W(dx))^4] F, the pair's weight of the shift.
-    const auto shiftWeight = [&](const Vector& rij, double F) {
-        const double ratio = kernel.value(rij.norm()) * inverseReference;
-        const double ratio2 = ratio * ratio;
+    const auto shiftWeight = [&](const Vector& rij, Real F) {
+        const Real ratio = kernel.value(rij.norm()) * inverseReference;
+        const Real ratio2 = ratio * ratio;
         return (1.0 + R * ratio2 * ratio2) * F;
     };
     if (surface == nullptr) {
         // The pair's terms, [1 + R (W/W(dx))^4] F V_j r_ij for i and the same with V_i and r_ji for j.
-        const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+        const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
             const Vector rij = position[i] - position[j];
-            const double weight = shiftWeight(rij, F);
+            const Real weight = shiftWeight(rij, F);
             return PairTerms<Vector>{(weight * mass[j] / density[j]) * rij,
                                      (weight * mass[i] / density[i]) * Vector(-rij)};
         };
@@ -145,7 +146,7 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
                      [&](std::size_t i, const Vector& sum) {
                          if (isFluid[i]) shift[i] = -coefficient * sum;
                          else shift[i].setZero();
-                         return 0.0;
+                         return Real(0);
                      });
         return;
     }
@@ -167,14 +168,14 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
     surface->lambda.assign(count, 1.0);
     surface->normal.assign(count, Vector::Zero());
     surface->region.assign(count, ShiftingRegion::interior);
-    double* lambda = surface->lambda.data();
+    Real* lambda = surface->lambda.data();
     Vector* normal = surface->normal.data();
     ShiftingRegion* region = surface->region.data();
     // r_ji r_ji^T = r_ij r_ij^T: the moment's term is the same for i and j, with V_j or V_i.
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         const Vector rij = position[i] - position[j];
-        const double weight = shiftWeight(rij, F);
-        const double volumeI = mass[i] / density[i], volumeJ = mass[j] / density[j];
+        const Real weight = shiftWeight(rij, F);
+        const Real volumeI = mass[i] / density[i], volumeJ = mass[j] / density[j];
         const Matrix outer = rij * rij.transpose();
         return PairTerms<Sums>{{(weight * volumeJ) * rij, (-F * volumeJ) * outer, (F * volumeJ) * rij},
                                {(weight * volumeI) * Vector(-rij), (-F * volumeI) * outer, (F * volumeI) * Vector(-rij)}};
@@ -182,18 +183,18 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
     sumOverPairs(neighbours, count, zero, fluid, pair, [&](std::size_t i, const Sums& sums) {
         if (!isFluid[i]) {
             shift[i].setZero();
-            return 0.0;
+            return Real(0);
         }
         shift[i] = -coefficient * sums.shift;
         lambda[i] = smallestEigenvalue<Dim>(sums.moment);
         const Vector outward = std::abs(sums.moment.determinant()) >= ShiftingSurface<Dim>::minimumDeterminant
                                    ? Vector(-sums.moment.inverse() * sums.gradient)
                                    : Vector(-sums.gradient);
-        const double length = outward.norm();
+        const Real length = outward.norm();
         if (length > 0) normal[i] = outward / length;
         if (lambda[i] < ShiftingSurface<Dim>::isolatedEigenvalue) region[i] = ShiftingRegion::isolated;
         else if (lambda[i] <= ShiftingSurface<Dim>::surfaceEigenvalue) region[i] = ShiftingRegion::surface;
-        return 0.0;
+        return Real(0);
     });
 
     // Pass 2: the vicinity, interior particles with a surface (or isolated) fluid neighbour;
@@ -203,11 +204,11 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
     for (std::size_t k = 0; k < neighbours.size(); ++k)
         onSurface[k] = isFluid[k] && (region[k] == ShiftingRegion::surface || region[k] == ShiftingRegion::isolated);
     refreshGhosts(onSurface);
-    const auto nearSurface = [&](std::size_t i, std::uint32_t j, double) {
-        return PairTerms<double>{onSurface[j] ? 1.0 : 0.0, onSurface[i] ? 1.0 : 0.0};
+    const auto nearSurface = [&](std::size_t i, std::uint32_t j, Real) {
+        return PairTerms<Real>{onSurface[j] ? Real(1) : Real(0), onSurface[i] ? Real(1) : Real(0)};
     };
-    sumOverPairs(neighbours, count, 0.0, fluid, nearSurface, [&](std::size_t i, double surfaceNeighbours) {
-        if (!isFluid[i]) return 0.0;
+    sumOverPairs(neighbours, count, Real(0), fluid, nearSurface, [&](std::size_t i, Real surfaceNeighbours) {
+        if (!isFluid[i]) return Real(0);
         if (region[i] == ShiftingRegion::interior && surfaceNeighbours > 0) region[i] = ShiftingRegion::vicinity;
         switch (region[i]) {
             case ShiftingRegion::interior: break;
@@ -219,7 +220,7 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
                 else shift[i].setZero();
                 break;
         }
-        return 0.0;
+        return Real(0);
     });
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace meniscus {
@@ -50,11 +51,16 @@ void fillSnapshot(const ParticleSet<Dim>& particles, Snapshot& snapshot, std::si
         snapshot.position[i].setZero();
         snapshot.velocity[i].setZero();
         snapshot.acceleration[i].setZero();
-        snapshot.position[i].template head<Dim>() = particles.position[i];
-        snapshot.velocity[i].template head<Dim>() = particles.velocity[i];
-        snapshot.acceleration[i].template head<Dim>() = particles.acceleration[i];
+        snapshot.position[i].template head<Dim>() = toDouble(particles.position[i]);
+        snapshot.velocity[i].template head<Dim>() = toDouble(particles.velocity[i]);
+        snapshot.acceleration[i].template head<Dim>() = toDouble(particles.acceleration[i]);
     }
-    const auto first = [n](const auto& values) { return std::vector(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n)); };
+    // The fields as the files keep them: Real converted to double (core/Real.hpp).
+    const auto first = [n](const auto& values) {
+        using Value = std::conditional_t<std::is_same_v<typename std::decay_t<decltype(values)>::value_type, Real>, double,
+                                         typename std::decay_t<decltype(values)>::value_type>;
+        return std::vector<Value>(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+    };
     snapshot.density = first(particles.density);
     snapshot.pressure = first(particles.pressure);
     snapshot.mass = first(particles.mass);

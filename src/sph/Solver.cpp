@@ -86,7 +86,7 @@ Integrator integratorNamed(const std::string& name) {
 template <int Dim, class Kernel>
 class TimeLoop final : public SnapshotSource {
 public:
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
 
     TimeLoop(const SolverOptions& options, const Domain& domain, const CaseSettings& settings,
              const BoundaryProperties& boundaries, TimeControl& control, const Snapshot& initial,
@@ -112,25 +112,25 @@ public:
         const std::size_t n = initial.size();
         particles_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            particles_.position[i] = initial.position[i].template head<Dim>();
-            particles_.velocity[i] = initial.velocity[i].template head<Dim>();
+            particles_.position[i] = toReal(initial.position[i].template head<Dim>());
+            particles_.velocity[i] = toReal(initial.velocity[i].template head<Dim>());
             particles_.density[i] = initial.density[i];
             particles_.mass[i] = initial.mass[i];
             particles_.group[i] = initial.group[i];
             particles_.isFluid[i] = initial.isFluid[i];
             particles_.id[i] = initial.id[i];
             if (!particles_.isFluid[i])  // the wall's motion (constant/boundaryProperties)
-                particles_.velocity[i] = wallMotion(i).velocityAt(control_.time(), position3(i)).template head<Dim>();
+                particles_.velocity[i] = toReal(wallMotion(i).velocityAt(control_.time(), position3(i)).template head<Dim>());
         }
         realCount_ = n;
         stageTime_ = control_.time();
         if (integrator_ == Integrator::symplectic && initial.acceleration.size() == n) {
             restartAcceleration_.resize(n);
             for (std::size_t i = 0; i < n; ++i)
-                restartAcceleration_[i] = initial.acceleration[i].template head<Dim>();
+                restartAcceleration_[i] = toReal(initial.acceleration[i].template head<Dim>());
         }
-        gravity_ = settings.gravity.template head<Dim>();
-        bodyAcceleration_ = (settings.gravity + settings.bodyForce).template head<Dim>();
+        gravity_ = toReal(settings.gravity.template head<Dim>());
+        bodyAcceleration_ = toReal((settings.gravity + settings.bodyForce).template head<Dim>());
         parameters_.h = kernel_.h;
         parameters_.c0 = eos_.c0;
         parameters_.artificialAlpha =
@@ -150,7 +150,7 @@ public:
         // the round-off, follows the cells). Fluid that leaves it is binned into the border
         // cells: found, only slower. Moving walls are left out for the same reason (a
         // restart sees them elsewhere).
-        Vector lower = domain.min.template head<Dim>(), upper = domain.max.template head<Dim>();
+        Vector lower = toReal(domain.min.template head<Dim>()), upper = toReal(domain.max.template head<Dim>());
         for (std::size_t i = 0; i < n; ++i) {
             if (particles_.isFluid[i] || wallMotion(i).moves()) continue;
             lower = lower.cwiseMin(particles_.position[i]);
@@ -158,7 +158,7 @@ public:
         }
         std::array<bool, Dim> periodic{};
         for (const std::string& axis : domain.periodic) periodic[static_cast<std::size_t>(axis[0] - 'x')] = true;
-        halo_ = PeriodicHalo<Dim>(periodic, domain.min.template head<Dim>(), domain.max.template head<Dim>());
+        halo_ = PeriodicHalo<Dim>(periodic, toReal(domain.min.template head<Dim>()), toReal(domain.max.template head<Dim>()));
         periodicAxis_ = periodic;
         // One image per face: a period shorter than the support would need images of images.
         for (int d = 0; d < Dim; ++d)
@@ -407,14 +407,14 @@ private:
     // rho = rho_start + deltaT drho/dt for the particles whose density is integrated: the
     // fluid, and dynamic walls, which keep a density at or above rho0 so that they never
     // pull fluid onto the wall (as DualSPHysics does for its dynamic boundaries).
-    void integrateDensity(const std::vector<double>& start, const std::vector<double>& rate, double deltaT) {
+    void integrateDensity(const std::vector<Real>& start, const std::vector<Real>& rate, double deltaT) {
         const std::size_t n = realCount_;
-        const double rho0 = settings_.transport.rho0;
+        const Real rho0 = Real(settings_.transport.rho0), step = Real(deltaT);
         const bool walls = !generalizedWall_;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            if (particles_.isFluid[i]) particles_.density[i] = start[i] + deltaT * rate[i];
-            else if (walls) particles_.density[i] = std::max(rho0, start[i] + deltaT * rate[i]);
+            if (particles_.isFluid[i]) particles_.density[i] = start[i] + step * rate[i];
+            else if (walls) particles_.density[i] = std::max(rho0, start[i] + step * rate[i]);
         }
     }
 
@@ -484,23 +484,23 @@ private:
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
             wallAcceleration_[i] = particles_.isFluid[i] ? Vector::Zero()
-                                                         : Vector(wallMotion(i).accelerationAt(t, position3(i)).template head<Dim>());
+                                                         : Vector(toReal(wallMotion(i).accelerationAt(t, position3(i)).template head<Dim>()));
         return wallAcceleration_.data();
     }
 
     // Omega of every group at time t (zero but for rotating walls), for the no-slip velocity
     // at a rotating wall's face (sph/GeneralizedWall.hpp).
-    const Eigen::Vector3d* groupAngularVelocities(double t) {
+    const Eigen::Matrix<Real, 3, 1>* groupAngularVelocities(double t) {
         groupAngularVelocity_.resize(boundaries_.motions.size());
         for (std::size_t g = 0; g < boundaries_.motions.size(); ++g)
-            groupAngularVelocity_[g] = boundaries_.motions[g].angularVelocityAt(t) * boundaries_.motions[g].axis;
+            groupAngularVelocity_[g] = toReal(boundaries_.motions[g].angularVelocityAt(t) * boundaries_.motions[g].axis);
         return groupAngularVelocity_.data();
     }
 
     // Particle i's position in 3D (z = 0 in 2D), for the motions of constant/boundaryProperties.
     Eigen::Vector3d position3(std::size_t i) const {
         Eigen::Vector3d x = Eigen::Vector3d::Zero();
-        x.template head<Dim>() = particles_.position[i];
+        x.template head<Dim>() = toDouble(particles_.position[i]);
         return x;
     }
 
@@ -529,8 +529,8 @@ private:
             const WallMotion& motion = wallMotion(i);
             if (!motion.moves()) continue;
             const Eigen::Vector3d x = motion.positionAfter(position3(i), t0, t1);
-            particles_.position[i] = x.template head<Dim>();
-            particles_.velocity[i] = motion.velocityAt(t1, x).template head<Dim>();
+            particles_.position[i] = toReal(x.template head<Dim>());
+            particles_.velocity[i] = toReal(motion.velocityAt(t1, x).template head<Dim>());
         }
         stageTime_ = t1;
     }
@@ -597,7 +597,7 @@ private:
         double largest2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : largest2)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) largest2 = std::max(largest2, values[i].squaredNorm());
+            if (particles_.isFluid[i]) largest2 = std::max(largest2, double(values[i].squaredNorm()));
         return std::sqrt(largest2);
     }
 
@@ -643,13 +643,13 @@ private:
         const std::size_t n = realCount_;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) particles_.velocity[i] += half * particles_.acceleration[i];
+            if (particles_.isFluid[i]) particles_.velocity[i] += Real(half) * particles_.acceleration[i];
         // R(x^n, u^{n+1/2}), kept in the particle arrays so that a re-ordering by the search
         // below carries it along.
         if (!summationDensity_) computeDensityRates();
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) particles_.position[i] += deltaT * particles_.velocity[i];
+            if (particles_.isFluid[i]) particles_.position[i] += Real(deltaT) * particles_.velocity[i];
         if (shifting_) shiftParticles();
         advanceWalls(control_.time(), control_.time() + deltaT);
         rebuildNeighbours(nextStep);
@@ -667,7 +667,7 @@ private:
         updateAccelerations();
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) particles_.velocity[i] += half * particles_.acceleration[i];
+            if (particles_.isFluid[i]) particles_.velocity[i] += Real(half) * particles_.acceleration[i];
     }
 
     // euler: the semi-implicit (symplectic) Euler scheme of the seed code,
@@ -681,11 +681,11 @@ private:
         const std::size_t n = realCount_;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) particles_.velocity[i] += deltaT * particles_.acceleration[i];
+            if (particles_.isFluid[i]) particles_.velocity[i] += Real(deltaT) * particles_.acceleration[i];
         if (!summationDensity_) advanceDensity(deltaT);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            if (particles_.isFluid[i]) particles_.position[i] += deltaT * particles_.velocity[i];
+            if (particles_.isFluid[i]) particles_.position[i] += Real(deltaT) * particles_.velocity[i];
         if (shifting_) shiftParticles();
         advanceWalls(control_.time(), control_.time() + deltaT);
         rebuildNeighbours(nextStep);
@@ -711,8 +711,8 @@ private:
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (!particles_.isFluid[i]) continue;
-            particles_.position[i] += stageDt * particles_.velocity[i];
-            particles_.velocity[i] += stageDt * particles_.acceleration[i];
+            particles_.position[i] += Real(stageDt) * particles_.velocity[i];
+            particles_.velocity[i] += Real(stageDt) * particles_.acceleration[i];
         }
         if (!summationDensity_) integrateDensity(start_.density, start_.densityRate, stageDt);
         advanceWalls(control_.time(), control_.time() + stageDt);
@@ -730,8 +730,8 @@ private:
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (!particles_.isFluid[i]) continue;
-            particles_.position[i] = start_.position[i] + half * (start_.velocity[i] + particles_.velocity[i]);
-            particles_.velocity[i] = start_.velocity[i] + half * (start_.acceleration[i] + particles_.acceleration[i]);
+            particles_.position[i] = start_.position[i] + Real(half) * (start_.velocity[i] + particles_.velocity[i]);
+            particles_.velocity[i] = start_.velocity[i] + Real(half) * (start_.acceleration[i] + particles_.acceleration[i]);
         }
         if (!summationDensity_) {
 #pragma omp parallel for schedule(static)
@@ -757,9 +757,9 @@ private:
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             if (!particles_.isFluid[i]) continue;
-            const Vector velocityHalf = start_.velocity[i] + half * particles_.acceleration[i];
-            particles_.position[i] = start_.position[i] + deltaT * velocityHalf;
-            particles_.velocity[i] = start_.velocity[i] + deltaT * particles_.acceleration[i];
+            const Vector velocityHalf = start_.velocity[i] + Real(half) * particles_.acceleration[i];
+            particles_.position[i] = start_.position[i] + Real(deltaT) * velocityHalf;
+            particles_.velocity[i] = start_.velocity[i] + Real(deltaT) * particles_.acceleration[i];
         }
         if (!summationDensity_) integrateDensity(start_.density, particles_.densityRate, deltaT);
         advanceWalls(control_.time() + half, control_.time() + deltaT);
@@ -996,12 +996,12 @@ private:
     bool rotatingWalls_ = false;
     double stageTime_ = 0;                       // the time of the walls' positions (advanceWalls)
     std::vector<Vector> wallAcceleration_;       // a_w per particle, accelerating walls only
-    std::vector<Eigen::Vector3d> groupAngularVelocity_;  // Omega per group, rotating walls only
+    std::vector<Eigen::Matrix<Real, 3, 1>> groupAngularVelocity_;  // Omega per group, rotating walls only
     Integrator integrator_ = Integrator::symplectic;
     // The start of a two-stage step (rk2, predictorCorrector).
     struct StartState {
         std::vector<Vector> position, velocity, acceleration;
-        std::vector<double> density, densityRate;
+        std::vector<Real> density, densityRate;
     } start_;
     std::vector<Vector> restartAcceleration_;  // dUdt read from the start time, until used
     std::size_t fluidCount_ = 0;

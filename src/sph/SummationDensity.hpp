@@ -22,6 +22,7 @@
 // The neighbour list keeps F = dW/dr / r, not W, so W is evaluated here from the distance.
 // Wall particles keep their density (the generalized wall sets it from the fluid).
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -30,21 +31,21 @@ namespace meniscus {
 
 template <int Dim, class Kernel>
 void summationDensity(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Kernel& kernel) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const Vector* position = particles.position.data();
-    const double* mass = particles.mass.data();
+    const Real* mass = particles.mass.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
-    double* density = particles.density.data();
-    const double selfWeight = kernel.value(0.0);
+    Real* density = particles.density.data();
+    const Real selfWeight = kernel.value(0.0);
     // The pairs read only positions and masses, so the fluid rows can write their density.
-    const auto pair = [&](std::size_t i, std::uint32_t j, double) {
-        const double W = kernel.value((position[i] - position[j]).norm());
-        return PairTerms<double>{mass[j] * W, mass[i] * W};
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real) {
+        const Real W = kernel.value((position[i] - position[j]).norm());
+        return PairTerms<Real>{mass[j] * W, mass[i] * W};
     };
     const auto fluid = [&](std::size_t i) { return isFluid[i] != 0; };
-    sumOverPairs(neighbours, particles.size(), 0.0, fluid, pair, [&](std::size_t i, double sum) {
+    sumOverPairs(neighbours, particles.size(), Real(0), fluid, pair, [&](std::size_t i, Real sum) {
         if (isFluid[i]) density[i] = mass[i] * selfWeight + sum;
-        return 0.0;
+        return Real(0);
     });
 }
 

@@ -30,6 +30,7 @@
 // about 18% short, so the tutorials keep csf. Derivation and checks: doc/surface-tension.md,
 // testSurfaceEnergy.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 
@@ -42,14 +43,14 @@ namespace meniscus {
 
 template <int Dim, class Kernel>
 struct SurfaceEnergyTension {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    static constexpr double bulkGradient = 0.05;  // eps h: the smoothing of |g| at g = 0
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    static constexpr Real bulkGradient = 0.05;  // eps h: the smoothing of |g| at g = 0
 
-    SurfaceEnergyTension(double sigma, const Kernel& kernel)
+    SurfaceEnergyTension(Real sigma, const Kernel& kernel)
         : sigma(sigma), kernel(kernel), epsilon(bulkGradient / kernel.h) {}
 
     // phi(g) = sqrt(|g|^2 + eps^2) - eps: the particle's share of the area over 2 V_i.
-    double areaDensity(const Vector& g) const {
+    Real areaDensity(const Vector& g) const {
         return std::sqrt(g.squaredNorm() + epsilon * epsilon) - epsilon;
     }
 
@@ -64,12 +65,12 @@ struct SurfaceEnergyTension {
         gradient.assign(n, Vector::Zero());
         normal.assign(n, Vector::Zero());
         volumeDerivative.assign(n, 0.0);
-        const double selfWeight = kernel.value(0.0);
+        const Real selfWeight = kernel.value(0.0);
 #pragma omp parallel for schedule(dynamic, NeighbourList::blockSize)
         for (std::size_t i = 0; i < n; ++i) {
             if (!particles.isFluid[i]) continue;
             const NeighbourList::Neighbours list = neighbours.of(i);
-            double rho = particles.mass[i] * selfWeight;
+            Real rho = particles.mass[i] * selfWeight;
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t j = list.index[k];
                 if (particles.isFluid[j])
@@ -98,7 +99,7 @@ struct SurfaceEnergyTension {
         for (std::size_t i = 0; i < n; ++i) {
             if (!particles.isFluid[i]) continue;
             const NeighbourList::Neighbours list = neighbours.of(i);
-            double divergence = 0.0;  // sum_l V_l n_l . grad_i W_il = -sum_l V_l n_l . grad_l W_li
+            Real divergence = 0.0;  // sum_l V_l n_l . grad_i W_il = -sum_l V_l n_l . grad_l W_li
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t l = list.index[k];
                 if (particles.isFluid[l])
@@ -111,17 +112,17 @@ struct SurfaceEnergyTension {
     }
 
     // E_s = 2 sigma sum_i V_i phi(g_i) of the prepared state.
-    double energy() const {
-        double sum = 0.0;
+    Real energy() const {
+        Real sum = 0.0;
         for (std::size_t i = 0; i < volume.size(); ++i) sum += volume[i] * areaDensity(gradient[i]);
         return 2.0 * sigma * sum;
     }
 
     // F' (r) = (W''(r) - F(r)) / r, W'' by a central difference of the kernel's derivative
     // (step 1e-5 h: relative error about 1e-10, and the same value for i, j and j, i).
-    double weightDerivative(double r, double F) const {
-        const double step = 1e-5 * kernel.h;
-        const double second =
+    Real weightDerivative(Real r, Real F) const {
+        const Real step = 1e-5 * kernel.h;
+        const Real second =
             (kernel.derivative(r + step) - kernel.derivative(r - step)) / (2.0 * step);
         return (second - F) / r;
     }
@@ -136,9 +137,9 @@ struct SurfaceEnergyTension {
             const std::uint32_t j = list.index[k];
             if (!p.isFluid[j]) continue;
             const Vector rij = xi - p.position[j];
-            const double r = rij.norm();
+            const Real r = rij.norm();
             if (!(r > 0.0)) continue;
-            const double F = list.weight[k];
+            const Real F = list.weight[k];
             const Vector difference = normal[i] - normal[j];
             const Vector hessianTimes =
                 F * difference + (weightDerivative(r, F) / r * rij.dot(difference)) * rij;
@@ -148,12 +149,12 @@ struct SurfaceEnergyTension {
         return (-2.0 * sigma * volume[i]) * sum + p.mass[i] * volumeTerm;
     }
 
-    double sigma;
+    Real sigma;
     Kernel kernel;
-    double epsilon;
-    std::vector<double> density, volume;  // the model's summation density and m / rho
+    Real epsilon;
+    std::vector<Real> density, volume;  // the model's summation density and m / rho
     std::vector<Vector> gradient, normal;
-    std::vector<double> volumeDerivative;  // Q_i / rho_i^2
+    std::vector<Real> volumeDerivative;  // Q_i / rho_i^2
 };
 
 }  // namespace meniscus

@@ -4,6 +4,7 @@
 // through the continuum relation), for the solver: one call per force evaluation, after the
 // momentum sweep, and the lines of the log that say what is used and where it came from.
 
+#include "core/Real.hpp"
 #include "sph/AdhesionSetup.hpp"  // wetting (issue 5): adhesion per wall group
 #include "sph/SurfaceCalibration.hpp"
 #include "sph/SurfaceEnergy.hpp"
@@ -27,16 +28,16 @@ template <int Dim, class Kernel>
 class SurfaceForces {
 public:
     // spacing: the particles' dx (the pairwise model's continuum relation needs their mass).
-    SurfaceForces(const SurfaceTensionSettings& settings, const Kernel& kernel, double hOverDx, double rho0,
-                  double spacing, const WettingSettings& wetting = {})
+    SurfaceForces(const SurfaceTensionSettings& settings, const Kernel& kernel, Real hOverDx, Real rho0,
+                  Real spacing, const WettingSettings& wetting = {})
         : settings_(settings) {
-        const double support = kernel.support();
+        const Real support = kernel.support();
         std::ostringstream how;
         switch (settings.model) {
             case SurfaceTensionModel::none: break;
             case SurfaceTensionModel::akinci: {
                 const AkinciCorrection correction = readAkinciCorrection(Kernel::name, Dim, hOverDx);
-                const double perGamma =
+                const Real perGamma =
                     correction.factor * AkinciCohesionKernel<Dim>::continuumFactor * rho0 * rho0 * support * support;
                 gamma_ = settings.gamma ? *settings.gamma : *settings.sigma / perGamma;
                 sigma_ = settings.sigma ? *settings.sigma : *settings.gamma * perGamma;
@@ -55,8 +56,8 @@ public:
             }
             case SurfaceTensionModel::pairwise: {
                 gamma_ = *settings.gamma;
-                const double mass = rho0 * std::pow(spacing, Dim);
-                sigma_ = flatSurfaceTension<Dim>([&](double r) { return gamma_ * r * kernel.value(r) / mass; },
+                const Real mass = rho0 * std::pow(spacing, Dim);
+                sigma_ = flatSurfaceTension<Dim>([&](Real r) { return gamma_ * r * kernel.value(r) / mass; },
                                                  rho0, support);
                 how << "the equivalent sigma from the continuum relation of the pair force alpha m_j r W(r) "
                        "(uncalibrated; used for the capillary time step only)";
@@ -103,12 +104,12 @@ public:
 
     bool enabled() const { return settings_.model != SurfaceTensionModel::none; }
     bool active() const { return enabled() || adhesion_.has_value(); }  // surface tension or wetting
-    double sigma() const { return sigma_; }  // N/m (equivalent, for pairwise)
+    Real sigma() const { return sigma_; }  // N/m (equivalent, for pairwise)
 
     // Adds F_i / m_i to the fluid's accelerations; returns the fluid's largest |a| after.
-    double addTo(ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
+    Real addTo(ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         return std::visit(
-            [&](auto& model) -> double {
+            [&](auto& model) -> Real {
                 if constexpr (std::is_same_v<std::decay_t<decltype(model)>, std::monostate>) {
                     NoCohesion<Dim> none;
                     return adhesion_ ? addSurfaceAndAdhesionForces(particles, neighbours, none, *adhesion_) : 0.0;
@@ -135,9 +136,9 @@ public:
 private:
     // csf with `contactAngle` entries: Brackbill's wall condition on the normals
     // (sph/WallContactAngle.hpp), through the model's normal-correction hook.
-    static void addWallContactAngle(ContinuumSurfaceForce<Dim>& csf, const WettingSettings& wetting, double h,
-                                    double spacing, std::ostream& how) {
-        std::vector<double> angle(wetting.groupCount, std::numeric_limits<double>::quiet_NaN());
+    static void addWallContactAngle(ContinuumSurfaceForce<Dim>& csf, const WettingSettings& wetting, Real h,
+                                    Real spacing, std::ostream& how) {
+        std::vector<Real> angle(wetting.groupCount, std::numeric_limits<Real>::quiet_NaN());
         bool any = false;
         for (const WettingEntry& entry : wetting.walls)
             if (entry.contactAngle) {
@@ -148,7 +149,7 @@ private:
                 any = true;
             }
         if (!any) return;
-        using Vectors = std::vector<Eigen::Matrix<double, Dim, 1>>;
+        using Vectors = std::vector<Eigen::Matrix<Real, Dim, 1>>;
         csf.correctNormals = [condition = WallContactAngle<Dim>(std::move(angle), h, spacing, csf.minimumGradient)](
                                  const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                                  Vectors& gradient, Vectors& unitNormal, std::vector<std::uint8_t>& hasNormal) {
@@ -157,7 +158,7 @@ private:
     }
 
     SurfaceTensionSettings settings_;
-    double gamma_ = 0, sigma_ = 0;
+    Real gamma_ = 0, sigma_ = 0;
     std::string how_, adhesionHow_;
     std::optional<AkinciAdhesion<Dim>> adhesion_;  // wetting
     std::variant<std::monostate, AkinciSurfaceTension<Dim>, PairwiseCohesion<Dim, Kernel>, ContinuumSurfaceForce<Dim>,

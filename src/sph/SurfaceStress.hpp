@@ -23,6 +23,7 @@
 // (most likely the tensile instability of the tension along the surface layer), so the
 // tutorials keep csf. Derivation: doc/surface-tension.md; checks: testSurfaceEnergy.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "sph/SurfaceTension.hpp"  // colourGradients
@@ -36,10 +37,10 @@ namespace meniscus {
 
 template <int Dim>
 struct SurfaceStressTension {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    using Matrix = Eigen::Matrix<double, Dim, Dim>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    using Matrix = Eigen::Matrix<Real, Dim, Dim>;
 
-    explicit SurfaceStressTension(double sigma) : sigma(sigma) {}
+    explicit SurfaceStressTension(Real sigma) : sigma(sigma) {}
 
     // The colour gradients and V_i^2 Pi_i at the positions of the step.
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
@@ -48,12 +49,12 @@ struct SurfaceStressTension {
         weightedStress.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            const double length = gradient[i].norm();
+            const Real length = gradient[i].norm();
             if (!particles.isFluid[i] || !(length > 0.0)) {
                 weightedStress[i].setZero();
                 continue;
             }
-            const double volume = particles.mass[i] / particles.density[i];
+            const Real volume = particles.mass[i] / particles.density[i];
             weightedStress[i] =
                 (2.0 * sigma * volume * volume) * (Matrix(Matrix::Identity() * length) -
                                                    gradient[i] * gradient[i].transpose() / length);
@@ -75,7 +76,7 @@ struct SurfaceStressTension {
         return force;
     }
 
-    double sigma;
+    Real sigma;
     std::vector<Vector> gradient;
     std::vector<Matrix> weightedStress;  // V_i^2 Pi_i
 };

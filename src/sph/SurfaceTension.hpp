@@ -17,6 +17,7 @@
 // walls is Akinci's eq. 6-7, the wetting step of issue 5, not here yet).
 // The constants, their 2D counterparts and the continuum relations: doc/surface-tension.md.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 
@@ -39,25 +40,25 @@ namespace meniscus {
 // C > 0 is attraction; C < 0, for r < 0.2729 h_c, a short-range repulsion.
 template <int Dim>
 struct AkinciCohesionKernel {
-    explicit AkinciCohesionKernel(double support)
+    explicit AkinciCohesionKernel(Real support)
         : supportRadius(support),
           constant(Dim == 3 ? 32.0 / (std::numbers::pi * std::pow(support, 9))
                             : 25280.0 / (627.0 * std::numbers::pi * std::pow(support, 8))),
           offset(std::pow(support, 6) / 64.0) {}
 
-    double value(double r) const {
-        if (!(r > 0.0) || r > supportRadius) return 0.0;
-        const double t = supportRadius - r;
-        const double product = t * t * t * r * r * r;
+    Real value(Real r) const {
+        if (!(r > 0.0) || r > supportRadius) return Real(0);
+        const Real t = supportRadius - r;
+        const Real product = t * t * t * r * r * r;
         return 2.0 * r > supportRadius ? constant * product : constant * (2.0 * product - offset);
     }
 
     // The continuum relation of the cohesion term for a flat surface, sigma = factor gamma
     // rho0^2 h_c^2: 3D (pi/8) int r^4 C dr = 21/7040 (as issue 5 quotes it), 2D
     // (1/3) int r^3 C dr = 395 / (25536 pi) (doc/surface-tension.md).
-    static constexpr double continuumFactor = Dim == 3 ? 21.0 / 7040.0 : 395.0 / (25536.0 * std::numbers::pi);
+    static constexpr Real continuumFactor = Dim == 3 ? 21.0 / 7040.0 : 395.0 / (25536.0 * std::numbers::pi);
 
-    double supportRadius, constant, offset;
+    Real supportRadius, constant, offset;
 };
 
 // Akinci's adhesion kernel (their eq. 7), for the wetting step:
@@ -66,16 +67,16 @@ struct AkinciCohesionKernel {
 // 0.0157754; 2D: a = (13/1200) / h_c^2.25, the same integral over the plane.
 template <int Dim>
 struct AkinciAdhesionKernel {
-    explicit AkinciAdhesionKernel(double support)
+    explicit AkinciAdhesionKernel(Real support)
         : supportRadius(support),
           constant(Dim == 3 ? 0.007 / std::pow(support, 3.25) : (13.0 / 1200.0) / std::pow(support, 2.25)) {}
 
-    double value(double r) const {
-        if (2.0 * r <= supportRadius || r > supportRadius) return 0.0;
-        return constant * std::pow(std::max(0.0, -4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius), 0.25);
+    Real value(Real r) const {
+        if (2.0 * r <= supportRadius || r > supportRadius) return Real(0);
+        return constant * std::pow(std::max(Real(0), Real(-4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius)), 0.25);
     }
 
-    double supportRadius, constant;
+    Real supportRadius, constant;
 };
 
 // The surface tension of a flat surface of a fluid of density rho0 whose particles attract
@@ -85,17 +86,17 @@ struct AkinciAdhesionKernel {
 // Simpson's rule over 2000 intervals (f may have kinks at support/2: 2000 is even, so one
 // falls on a node).
 template <int Dim, class PairFunction>
-double flatSurfaceTension(PairFunction f, double rho0, double support) {
+Real flatSurfaceTension(PairFunction f, Real rho0, Real support) {
     constexpr int intervals = 2000;
-    const double step = support / intervals;
+    const Real step = support / intervals;
     const int power = Dim == 3 ? 4 : 3;
-    double sum = 0.0;
+    Real sum = 0.0;
     for (int k = 0; k <= intervals; ++k) {
-        const double r = k * step;
-        const double weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+        const Real r = k * step;
+        const Real weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
         sum += weight * std::pow(r, power) * f(r);
     }
-    const double integral = sum * step / 3.0;
+    const Real integral = sum * step / 3.0;
     return (Dim == 3 ? std::numbers::pi / 8.0 : 1.0 / 3.0) * rho0 * rho0 * integral;
 }
 
@@ -104,8 +105,8 @@ double flatSurfaceTension(PairFunction f, double rho0, double support) {
 // points into the fluid with |grad c| ~ 1 / support; 0 for wall particles.
 template <int Dim>
 void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
-                     std::vector<Eigen::Matrix<double, Dim, 1>>& gradient) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+                     std::vector<Eigen::Matrix<Real, Dim, 1>>& gradient) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = particles.size();
     gradient.resize(n);
 #pragma omp parallel for schedule(dynamic, NeighbourList::blockSize)
@@ -127,9 +128,9 @@ void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& nei
 // F_i = sum over the fluid neighbours j of model.pairForce(i, j, r_ij): the force of a
 // pairwise model (akinci, pairwise); walls take no part in cohesion.
 template <class Model, int Dim>
-Eigen::Matrix<double, Dim, 1> sumOfFluidPairForces(const Model& model, const ParticleSet<Dim>& p, std::size_t i,
+Eigen::Matrix<Real, Dim, 1> sumOfFluidPairForces(const Model& model, const ParticleSet<Dim>& p, std::size_t i,
                                                    const NeighbourList::Neighbours& list) {
-    Eigen::Matrix<double, Dim, 1> force = Eigen::Matrix<double, Dim, 1>::Zero();
+    Eigen::Matrix<Real, Dim, 1> force = Eigen::Matrix<Real, Dim, 1>::Zero();
     for (std::uint32_t k = 0; k < list.count; ++k) {
         const std::uint32_t j = list.index[k];
         if (p.isFluid[j]) force += model.pairForce(p, i, j, p.position[i] - p.position[j]);
@@ -146,21 +147,21 @@ Eigen::Matrix<double, Dim, 1> sumOfFluidPairForces(const Model& model, const Par
 // it pushes them out and apart (testSurfaceTension checks the sign on a disc). F_ji = -F_ij for equal masses: momentum is conserved.
 template <int Dim>
 struct AkinciSurfaceTension {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-    AkinciSurfaceTension(double gamma, double rho0, double support)
+    AkinciSurfaceTension(Real gamma, Real rho0, Real support)
         : gamma(gamma), rho0(rho0), cohesion(support) {}
 
     // The normals' pre-pass, for the positions of the step.
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         colourGradients(particles, neighbours, normal);
-        const double scale = -cohesion.supportRadius;
+        const Real scale = -cohesion.supportRadius;
         for (Vector& n : normal) n *= scale;
     }
 
     Vector pairForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
-        const double r = rij.norm();
-        const double K = 2.0 * rho0 / (p.density[i] + p.density[j]);
+        const Real r = rij.norm();
+        const Real K = 2.0 * rho0 / (p.density[i] + p.density[j]);
         Vector force = -gamma * p.mass[i] * (normal[i] - normal[j]);
         if (r > 0.0) force -= (gamma * p.mass[i] * p.mass[j] * cohesion.value(r) / r) * rij;
         return K * force;
@@ -170,7 +171,7 @@ struct AkinciSurfaceTension {
         return sumOfFluidPairForces(*this, p, i, list);
     }
 
-    double gamma, rho0;
+    Real gamma, rho0;
     AkinciCohesionKernel<Dim> cohesion;
     std::vector<Vector> normal;
 };
@@ -179,9 +180,9 @@ struct AkinciSurfaceTension {
 // (a_i = F_i / m_i as the seed wrote it); antisymmetric for equal masses.
 template <int Dim, class Kernel>
 struct PairwiseCohesion {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-    PairwiseCohesion(double alpha, const Kernel& kernel) : alpha(alpha), kernel(kernel) {}
+    PairwiseCohesion(Real alpha, const Kernel& kernel) : alpha(alpha), kernel(kernel) {}
 
     void prepare(const ParticleSet<Dim>&, const NeighbourList&) {}
 
@@ -193,7 +194,7 @@ struct PairwiseCohesion {
         return sumOfFluidPairForces(*this, p, i, list);
     }
 
-    double alpha;
+    Real alpha;
     Kernel kernel;
 };
 
@@ -220,10 +221,10 @@ struct PairwiseCohesion {
 // tutorials/surfaceTension/staticDroplet2D measures it.)
 template <int Dim>
 struct ContinuumSurfaceForce {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    static constexpr double normalThreshold = 0.1;  // |grad c| h above which a particle has a normal
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    static constexpr Real normalThreshold = 0.1;  // |grad c| h above which a particle has a normal
 
-    ContinuumSurfaceForce(double sigma, double h) : sigma(sigma), minimumGradient(normalThreshold / h) {}
+    ContinuumSurfaceForce(Real sigma, Real h) : sigma(sigma), minimumGradient(normalThreshold / h) {}
 
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         colourGradients(particles, neighbours, gradient);
@@ -232,7 +233,7 @@ struct ContinuumSurfaceForce {
         hasNormal.resize(n);
         curvature.assign(n, 0.0);
         for (std::size_t i = 0; i < n; ++i) {
-            const double length = gradient[i].norm();
+            const Real length = gradient[i].norm();
             hasNormal[i] = length > minimumGradient ? 1 : 0;
             unitNormal[i] = hasNormal[i] ? Vector(gradient[i] / length) : Vector::Zero();
         }
@@ -241,14 +242,14 @@ struct ContinuumSurfaceForce {
         for (std::size_t i = 0; i < n; ++i) {
             if (!hasNormal[i]) continue;
             const NeighbourList::Neighbours list = neighbours.of(i);
-            double divergence = 0.0, normalisation = 0.0;
+            Real divergence = 0.0, normalisation = 0.0;
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t j = list.index[k];
                 if (!particles.isFluid[j] || !hasNormal[j]) continue;
                 const Vector rij = particles.position[i] - particles.position[j];
-                const double volume = particles.mass[j] / particles.density[j];
-                const double F = list.weight[k];  // grad_i W_ij = F r_ij, F <= 0
-                const double along = rij.dot(unitNormal[i]);
+                const Real volume = particles.mass[j] / particles.density[j];
+                const Real F = list.weight[k];  // grad_i W_ij = F r_ij, F <= 0
+                const Real along = rij.dot(unitNormal[i]);
                 divergence += volume * F * (unitNormal[j] - unitNormal[i]).dot(rij);
                 normalisation -= volume * F * (rij.squaredNorm() - along * along);
             }
@@ -261,7 +262,7 @@ struct ContinuumSurfaceForce {
         return (2.0 * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
     }
 
-    double sigma, minimumGradient;
+    Real sigma, minimumGradient;
     // Applied to grad c, the unit normals and hasNormal after they are computed, before the
     // curvature: the walls' contact-angle condition (sph/WallContactAngle.hpp); empty: none.
     std::function<void(const ParticleSet<Dim>&, const NeighbourList&, std::vector<Vector>&, std::vector<Vector>&,
@@ -269,16 +270,16 @@ struct ContinuumSurfaceForce {
         correctNormals;
     std::vector<Vector> gradient, unitNormal;
     std::vector<std::uint8_t> hasNormal;
-    std::vector<double> curvature;
+    std::vector<Real> curvature;
 };
 
 // a_i += F_i / m_i for every fluid particle, F_i = force(i, its neighbours); returns the
 // largest |a_i| of the fluid afterwards (the force time-step limit). The one sweep of the
 // surface forces (this file's models, and adhesion with them: sph/Adhesion.hpp).
 template <int Dim, class Force>
-double addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Force& force) {
+Real addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Force& force) {
     const std::size_t n = particles.size();
-    double largest2 = 0.0;
+    Real largest2 = 0.0;
 #pragma omp parallel for schedule(dynamic, NeighbourList::blockSize) reduction(max : largest2)
     for (std::size_t i = 0; i < n; ++i) {
         if (!particles.isFluid[i]) continue;
@@ -290,7 +291,7 @@ double addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbou
 
 // The model's forces, after its pre-pass.
 template <int Dim, class Model>
-double addSurfaceForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, Model& model) {
+Real addSurfaceForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, Model& model) {
     model.prepare(particles, neighbours);
     return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
         return model.forceOn(particles, i, list);

@@ -39,6 +39,7 @@
 //     A particle whose own normal has no wall-tangential part (t_w undefined) keeps its own.
 // The wall's own particles get no normal and no force: only fluid particles are corrected.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 
@@ -57,11 +58,11 @@ namespace meniscus {
 // (n_w a unit vector into the wall, own the fluid's unit normal into the fluid); returns
 // false, and leaves `result` alone, when `own` has no wall-tangential part.
 template <int Dim>
-bool contactAngleNormal(const Eigen::Matrix<double, Dim, 1>& wallNormal,
-                        const Eigen::Matrix<double, Dim, 1>& own, double thetaRadians,
-                        Eigen::Matrix<double, Dim, 1>& result) {
-    const Eigen::Matrix<double, Dim, 1> tangential = own - own.dot(wallNormal) * wallNormal;
-    const double length = tangential.norm();
+bool contactAngleNormal(const Eigen::Matrix<Real, Dim, 1>& wallNormal,
+                        const Eigen::Matrix<Real, Dim, 1>& own, Real thetaRadians,
+                        Eigen::Matrix<Real, Dim, 1>& result) {
+    const Eigen::Matrix<Real, Dim, 1> tangential = own - own.dot(wallNormal) * wallNormal;
+    const Real length = tangential.norm();
     if (!(length > 1e-9)) return false;
     result = std::cos(thetaRadians) * wallNormal + std::sin(thetaRadians) * (tangential / length);
     return true;
@@ -69,13 +70,13 @@ bool contactAngleNormal(const Eigen::Matrix<double, Dim, 1>& wallNormal,
 
 template <int Dim>
 struct WallContactAngle {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     // angleOfGroup: theta in degrees per group index of constant/domain, NaN for a group
     // without a contact angle; h the smoothing length, dx the particle spacing.
-    WallContactAngle(std::vector<double> angleOfGroup, double h, double dx, double minimumGradient)
+    WallContactAngle(std::vector<Real> angleOfGroup, Real h, Real dx, Real minimumGradient)
         : h(h), dx(dx), minimumGradient(minimumGradient) {
-        for (double& theta : angleOfGroup) theta *= std::numbers::pi / 180.0;  // NaN stays NaN
+        for (Real& theta : angleOfGroup) theta *= std::numbers::pi / 180.0;  // NaN stays NaN
         thetaOfGroup = std::move(angleOfGroup);
     }
 
@@ -96,7 +97,7 @@ struct WallContactAngle {
             const Vector xi = particles.position[i];
             const NeighbourList::Neighbours list = neighbours.of(i);
             Vector wallSum = Vector::Zero();
-            double distance = std::numeric_limits<double>::infinity();
+            Real distance = std::numeric_limits<Real>::infinity();
             std::size_t nearest = 0;
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t j = list.index[k];
@@ -104,20 +105,20 @@ struct WallContactAngle {
                 wallSum += (particles.mass[j] / particles.density[j] * list.weight[k]) *
                            (xi - particles.position[j]);
             }
-            const double wallLength = wallSum.norm();
+            const Real wallLength = wallSum.norm();
             if (!(wallLength > 0.0)) continue;
             const Vector wallNormal = wallSum / wallLength;  // into the wall
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t j = list.index[k];
                 if (particles.isFluid[j] || !hasAngle(particles.group[j])) continue;
-                const double d = -(xi - particles.position[j]).dot(wallNormal);
+                const Real d = -(xi - particles.position[j]).dot(wallNormal);
                 if (d < distance) {
                     distance = d;
                     nearest = j;
                 }
             }
             gradient[i] += wallSum;
-            const double magnitude = gradient[i].norm();
+            const Real magnitude = gradient[i].norm();
             hasNormal[i] = magnitude > minimumGradient ? 1 : 0;
             if (!hasNormal[i]) {
                 unitNormal[i] = Vector::Zero();
@@ -125,19 +126,19 @@ struct WallContactAngle {
             }
             const Vector own = gradient[i] / magnitude;
             unitNormal[i] = own;
-            const double f = std::clamp((distance - dx) / h, 0.0, 1.0);
-            const double theta = thetaOfGroup[static_cast<std::size_t>(particles.group[nearest])];
+            const Real f = std::clamp((distance - dx) / h, Real(0), Real(1));
+            const Real theta = thetaOfGroup[static_cast<std::size_t>(particles.group[nearest])];
             Vector angleNormal;
             if (f < 1.0 && contactAngleNormal<Dim>(wallNormal, own, theta, angleNormal)) {
                 const Vector blended = f * own + (1.0 - f) * angleNormal;
-                const double length = blended.norm();
+                const Real length = blended.norm();
                 if (length > 1e-12) unitNormal[i] = blended / length;
             }
         }
     }
 
-    std::vector<double> thetaOfGroup;  // radians, NaN: no angle
-    double h, dx, minimumGradient;
+    std::vector<Real> thetaOfGroup;  // radians, NaN: no angle
+    Real h, dx, minimumGradient;
 };
 
 }  // namespace meniscus

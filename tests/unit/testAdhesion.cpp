@@ -27,7 +27,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 constexpr double pi = std::numbers::pi;
 
 TEST(AdhesionKernel, FlatWallIntegralInClosedFormMatchesQuadrature) {
@@ -148,8 +148,8 @@ TEST(AkinciAdhesionForce, PullsTowardsTheWallAsAForcePerGroup) {
     for (std::size_t k = 0; k < onFirst; ++k) {
         const Vector r = scene.particles.position[onFirst] - scene.particles.position[k];
         if (r.norm() > 0)
-            expected -= beta * scene.particles.mass[onFirst] * scene.particles.mass[k] *
-                        A.value(r.norm()) / r.norm() * r;
+            expected -= Real(beta * scene.particles.mass[onFirst] * scene.particles.mass[k] *
+                             A.value(r.norm()) / r.norm()) * r;
     }
     EXPECT_LT(F.y(), 0);                             // towards the wall
     EXPECT_NEAR(F.x(), 0, 1e-12 * std::abs(F.y()));  // symmetric above the wall

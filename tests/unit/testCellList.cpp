@@ -18,7 +18,7 @@ namespace {
 
 template <int Dim>
 void compareWithBruteForce(std::size_t n, double support, double outside) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     std::mt19937 random(42);
     std::uniform_real_distribution<double> uniform(-outside, 1.0 + outside);
     std::vector<Vector> positions(n);
@@ -48,8 +48,8 @@ TEST(CellList, MatchesBruteForceIn3D) { compareWithBruteForce<3>(3000, 0.12, 0.0
 TEST(CellList, FindsNeighboursOfParticlesOutsideTheBounds) { compareWithBruteForce<2>(2000, 0.05, 0.2); }
 
 TEST(CellList, CellOrderIsAPermutationGroupedByCell) {
-    std::vector<Eigen::Vector2d> positions{{0.95, 0.95}, {0.05, 0.05}, {0.5, 0.5}, {0.06, 0.04}};
-    CellList<2> cells(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), 0.1);
+    std::vector<RealVector<2>> positions{{0.95, 0.95}, {0.05, 0.05}, {0.5, 0.5}, {0.06, 0.04}};
+    CellList<2> cells(RealVector<2>::Zero(), RealVector<2>::Ones(), 0.1);
     cells.build(positions);
     const auto& order = cells.cellOrder();
     ASSERT_EQ(order.size(), 4u);
@@ -66,13 +66,13 @@ TEST(CellList, ActiveRowsHoldEveryActiveCandidate) {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     const std::size_t n = 3000;
-    std::vector<Eigen::Vector3d> positions(n);
+    std::vector<RealVector<3>> positions(n);
     std::vector<std::uint8_t> active(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         for (int d = 0; d < 3; ++d) positions[i][d] = uniform(random);
         active[i] = positions[i].maxCoeff() < 0.3;  // the corner x, y, z < 0.3
     }
-    CellList<3> cells(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.1, 2);
+    CellList<3> cells(RealVector<3>::Zero(), RealVector<3>::Ones(), 0.1, 2);
     cells.build(positions, active.data());
     std::size_t withoutRows = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -109,7 +109,7 @@ namespace {
 // comes first in the cell order (rank), with half-support cells as the solver uses.
 template <int Dim>
 void forwardRowsHoldEachPairOnce(std::size_t n, double support) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::vector<Vector> positions(n);
@@ -164,10 +164,10 @@ std::vector<std::uint32_t> listContents(const CellList<Dim>& cells, std::size_t 
 
 // Random particles, a third of them active, some outside the bounds.
 template <int Dim>
-std::vector<Eigen::Matrix<double, Dim, 1>> randomParticles(std::size_t n, std::vector<std::uint8_t>& active) {
+std::vector<RealVector<Dim>> randomParticles(std::size_t n, std::vector<std::uint8_t>& active) {
     std::mt19937 random(11);
     std::uniform_real_distribution<double> uniform(-0.1, 1.1);
-    std::vector<Eigen::Matrix<double, Dim, 1>> positions(n);
+    std::vector<RealVector<Dim>> positions(n);
     active.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         for (int d = 0; d < Dim; ++d) positions[i][d] = uniform(random);
@@ -178,7 +178,7 @@ std::vector<Eigen::Matrix<double, Dim, 1>> randomParticles(std::size_t n, std::v
 
 template <int Dim>
 void sameListForAnyThreadCount(std::size_t n, double support) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     std::vector<std::uint8_t> active;
     const std::vector<Vector> positions = randomParticles<Dim>(n, active);
     const int threadsBefore = omp_get_max_threads();
@@ -196,7 +196,7 @@ void sameListForAnyThreadCount(std::size_t n, double support) {
 
 template <int Dim>
 void followCellOrderIsANewBuild(std::size_t n, double support) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     std::vector<std::uint8_t> active;
     std::vector<Vector> positions = randomParticles<Dim>(n, active);
     CellList<Dim> cells(Vector::Zero(), Vector::Ones(), support, 2);

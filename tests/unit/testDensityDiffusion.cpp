@@ -28,7 +28,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 using Model = DensityDiffusionModel;
 
 constexpr double dx = 0.05;
@@ -42,7 +42,7 @@ struct Scene : test::ParticleScene2D {
     std::vector<Vector> gradient;
     // The diffusion rates of one model; velocities are 0, so continuity adds nothing.
     template <Model M, WallDensity Walls>
-    std::vector<double> rates(const EquationOfState& eos, const Vector& gravity) {
+    std::vector<Real> rates(const EquationOfState& eos, const Vector& gravity) {
         InteractionParameters parameters;
         parameters.h = kernel.h;
         parameters.c0 = eos.c0;
@@ -57,7 +57,7 @@ struct Scene : test::ParticleScene2D {
         densityRates<2, M, Walls>(particles, neighbours, parameters, inputs);
         return particles.densityRate;
     }
-    double largestFluidRate(const std::vector<double>& rates) const {
+    double largestFluidRate(const std::vector<Real>& rates) const {
         double largest = 0;
         for (std::size_t i = 0; i < rates.size(); ++i)
             if (particles.isFluid[i]) largest = std::max(largest, std::abs(rates[i]));
@@ -138,9 +138,9 @@ TEST(DensityDiffusion, AntuonoVanishesForALinearDensityField) {
         scene.particles.density[i] = rho0 * (1.0 + a.dot(scene.particles.position[i]));
     scene.search();
     const EquationOfState eos(EquationOfStateModel::tait, rho0, 30.0, 7);
-    const std::vector<double> molteni =
+    const std::vector<Real> molteni =
         scene.rates<Model::molteniColagrossi, WallDensity::continuity>(eos, Vector::Zero());
-    const std::vector<double> antuono =
+    const std::vector<Real> antuono =
         scene.rates<Model::antuono, WallDensity::continuity>(eos, Vector::Zero());
 
     // The renormalised gradient itself: exact wherever L is used (everywhere here, corners too).
@@ -187,7 +187,7 @@ TEST(DensityDiffusion, EveryModelDiffusesABump) {
     scene.search();
     const std::size_t bump = (n / 2) * n + n / 2;
     const EquationOfState eos(EquationOfStateModel::tait, rho0, 30.0, 7);
-    const auto check = [&](const std::vector<double>& rates, const char* name) {
+    const auto check = [&](const std::vector<Real>& rates, const char* name) {
         EXPECT_LT(rates[bump], 0.0) << name;
         double gained = 0;
         for (std::size_t i = 0; i < scene.particles.size(); ++i) {
@@ -209,7 +209,7 @@ TEST(DensityDiffusion, EveryModelDiffusesABump) {
     check(scene.rates<Model::molteniColagrossi, WallDensity::continuity>(eos, Vector::Zero()),
           "molteniColagrossi");
     check(scene.rates<Model::antuono, WallDensity::continuity>(eos, Vector::Zero()), "antuono");
-    const std::vector<double> fourtakas =
+    const std::vector<Real> fourtakas =
         scene.rates<Model::fourtakas, WallDensity::continuity>(eos, Vector::Zero());
     check(fourtakas, "fourtakas");
     // The same bump on top of the hydrostatic state: fourtakas sees only the bump, so the
@@ -220,7 +220,7 @@ TEST(DensityDiffusion, EveryModelDiffusesABump) {
         scene.particles.density[i] = eos.density(p) * (i == bump ? 1.01 : 1.0);
         scene.particles.pressure[i] = eos.pressure(scene.particles.density[i]);
     }
-    const std::vector<double> withGravity =
+    const std::vector<Real> withGravity =
         scene.rates<Model::fourtakas, WallDensity::continuity>(eos, Vector(0, -g));
     EXPECT_NEAR(withGravity[bump], fourtakas[bump], 0.05 * std::abs(fourtakas[bump]));
 }

@@ -59,7 +59,7 @@ double relativeDifference(const std::vector<T>& a, const std::vector<T>& b, std:
 // below and left of it (and behind, in 3D), with random velocities, densities and pressures.
 template <int Dim>
 struct Cloud {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     ParticleSet<Dim> particles;
     WendlandC2<Dim> kernel{1.3 * dx};
     EquationOfState eos{EquationOfStateModel::tait, rho0, 20.0};
@@ -143,7 +143,7 @@ struct Cloud {
 
 template <int Dim>
 void expectSameRates(Cloud<Dim>& cloud) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     const std::size_t n = cloud.rows;
     InteractionParameters parameters;
     parameters.h = cloud.kernel.h;

@@ -25,7 +25,7 @@ test::ParticleScene2D quadraticShear() {
         for (int j = -15; j < 15; ++j) {
             scene.add({(i + 0.5) * dx, (j + 0.5) * dx}, true);
             const double y = (j + 0.5) * dx;
-            scene.particles.velocity.back() = Eigen::Vector2d(0.5 * y * y, 0);
+            scene.particles.velocity.back() = RealVector<2>(0.5 * y * y, 0);
         }
     scene.search();
     return scene;
@@ -43,7 +43,7 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianOfAQuadraticShear) {
     // and 1.0008).
     for (const auto& [eta2, expected] : {std::pair{0.01 * scene.kernel.h * scene.kernel.h, 0.9627}, std::pair{0.0, 0.9739}}) {
         parameters.laminarEta2 = eta2;
-        accelerations<2, false, true>(scene.particles, scene.neighbours, parameters, Eigen::Vector2d::Zero());
+        accelerations<2, false, true>(scene.particles, scene.neighbours, parameters, RealVector<2>::Zero());
         std::size_t checked = 0;
         for (std::size_t i = 0; i < scene.particles.size(); ++i) {
             if (scene.particles.position[i].cwiseAbs().maxCoeff() > 0.5) continue;
@@ -54,26 +54,26 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianOfAQuadraticShear) {
         EXPECT_GT(checked, 50u);
     }
     // Without the laminar term (and at rest in pressure) nothing accelerates.
-    accelerations<2, false, false>(scene.particles, scene.neighbours, parameters, Eigen::Vector2d::Zero());
+    accelerations<2, false, false>(scene.particles, scene.neighbours, parameters, RealVector<2>::Zero());
     for (std::size_t i = 0; i < scene.particles.size(); ++i)
-        EXPECT_EQ(scene.particles.acceleration[i], Eigen::Vector2d::Zero());
+        EXPECT_EQ(scene.particles.acceleration[i], RealVector<2>::Zero());
 }
 
 TEST(WallVelocity, NoSlipFreeSlipAndNavierSlipOfALinearProfile) {
     // A wall particle at distance d below the face (s = -d), fluid centroid at s = +d along
     // the normal (0, 1); fluid velocity u~ = (3, 0.5), the wall prescribed at (1, 0).
-    const Eigen::Vector2d prescribed(1, 0), extrapolated(3, 0.5), towardsFluid(0, 0.4);
+    const RealVector<2> prescribed(1, 0), extrapolated(3, 0.5), towardsFluid(0, 0.4);
     const double d = 0.2;
     const auto velocity = [&](WallSlip slip, double b) {
-        return viscousWallVelocity<2>(prescribed, extrapolated, towardsFluid, {slip, b});
+        return viscousWallVelocity<2>(prescribed, extrapolated, towardsFluid, {slip, Real(b)});
     };
     // noSlip: Adami's 2 u_p - u~ in both components.
-    EXPECT_TRUE(velocity(WallSlip::noSlip, 0).isApprox(Eigen::Vector2d(-1, -0.5)));
+    EXPECT_TRUE(velocity(WallSlip::noSlip, 0).isApprox(RealVector<2>(-1, -0.5)));
     // freeSlip: the tangential component of u~ (no shear), the normal one of noSlip.
-    EXPECT_TRUE(velocity(WallSlip::freeSlip, 0).isApprox(Eigen::Vector2d(3, -0.5)));
+    EXPECT_TRUE(velocity(WallSlip::freeSlip, 0).isApprox(RealVector<2>(3, -0.5)));
     // Navier slip: the line through (-d, u_w) and (d, u~) meets u(0) - u_p = b du/ds.
     for (double b : {0.0, 0.05, 0.2, 1.0}) {
-        const Eigen::Vector2d uw = velocity(WallSlip::navierSlip, b);
+        const RealVector<2> uw = velocity(WallSlip::navierSlip, b);
         const double u0 = 0.5 * (uw.x() + extrapolated.x());
         const double slope = (extrapolated.x() - uw.x()) / (2 * d);
         EXPECT_NEAR(u0 - prescribed.x(), b * slope, 1e-12) << "b = " << b;
@@ -207,10 +207,10 @@ TEST(WallVelocity, RigidVelocityAtTheFaceOfARotatingWall) {
     const Eigen::Vector3d omega(0, 0, 2);
     // A wall particle at (0.9, 0) of a rotor about the origin moves at (0, 1.8); the point
     // 0.05 further out, (0.95, 0), at (0, 1.9); one 0.05 along y, (0.9, 0.05), at (-0.1, 1.8).
-    const Eigen::Vector2d u(0, 1.8);
-    EXPECT_NEAR((rigidVelocityAt<2>(u, omega, Eigen::Vector2d(0.05, 0)) - Eigen::Vector2d(0, 1.9)).norm(), 0.0, 1e-15);
-    EXPECT_NEAR((rigidVelocityAt<2>(u, omega, Eigen::Vector2d(0, 0.05)) - Eigen::Vector2d(-0.1, 1.8)).norm(), 0.0, 1e-15);
-    EXPECT_EQ(rigidVelocityAt<2>(u, Eigen::Vector3d::Zero(), Eigen::Vector2d(0.05, 0)), u) << "a translating wall";
+    const RealVector<2> u(0, 1.8);
+    EXPECT_NEAR((rigidVelocityAt<2>(u, omega, RealVector<2>(0.05, 0)) - RealVector<2>(0, 1.9)).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((rigidVelocityAt<2>(u, omega, RealVector<2>(0, 0.05)) - RealVector<2>(-0.1, 1.8)).norm(), 0.0, 1e-15);
+    EXPECT_EQ(rigidVelocityAt<2>(u, Eigen::Vector3d::Zero(), RealVector<2>(0.05, 0)), u) << "a translating wall";
     // 3D, Omega along x: the point 0.1 along y moves at 0.1 * 3 along z.
     const Eigen::Vector3d v = rigidVelocityAt<3>(Eigen::Vector3d::Zero(), Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0, 0.1, 0));
     EXPECT_NEAR((v - Eigen::Vector3d(0, 0, 0.3)).norm(), 0.0, 1e-15);

@@ -16,7 +16,7 @@ namespace {
 
 template <int Dim>
 void compareWithStoredList(std::size_t n, double radius, double outside) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = RealVector<Dim>;
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(-outside, 1.0 + outside);
     std::vector<Vector> positions(n);

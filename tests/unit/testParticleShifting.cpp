@@ -17,11 +17,11 @@ namespace {
 
 constexpr double dx = 0.1;
 
-test::ParticleScene2D lattice(const Eigen::Vector2d& displacementOfRight) {
+test::ParticleScene2D lattice(const RealVector<2>& displacementOfRight) {
     test::ParticleScene2D scene(dx, 1000);
     for (int i = -5; i <= 5; ++i)
         for (int j = -5; j <= 5; ++j) {
-            Eigen::Vector2d x(i * dx, j * dx);
+            RealVector<2> x(i * dx, j * dx);
             if (i == 1 && j == 0) x += displacementOfRight;  // the centre's right neighbour
             scene.add(x, true);
         }
@@ -36,23 +36,23 @@ std::size_t centreOf(const test::ParticleScene2D& scene) {
 }
 
 TEST(ParticleShifting, NothingMovesOnAUniformLattice) {
-    test::ParticleScene2D scene = lattice(Eigen::Vector2d::Zero());
-    std::vector<Eigen::Vector2d> shift;
+    test::ParticleScene2D scene = lattice(RealVector<2>::Zero());
+    std::vector<RealVector<2>> shift;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, shift);
     EXPECT_LT(shift[centreOf(scene)].norm(), 1e-15 * dx);
 }
 
 TEST(ParticleShifting, APushAwayFromACrowdedSide) {
     // The right neighbour 0.3 dx closer: the centre moves left (-x), by a small fraction of dx.
-    test::ParticleScene2D scene = lattice(Eigen::Vector2d(-0.3 * dx, 0));
-    std::vector<Eigen::Vector2d> shift;
+    test::ParticleScene2D scene = lattice(RealVector<2>(-0.3 * dx, 0));
+    std::vector<RealVector<2>> shift;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, shift);
-    const Eigen::Vector2d s = shift[centreOf(scene)];
+    const RealVector<2> s = shift[centreOf(scene)];
     EXPECT_LT(s.x(), 0.0);
     EXPECT_NEAR(s.y(), 0.0, 1e-15);
     EXPECT_LT(-s.x(), 0.05 * dx) << "a shift, not a jump";
     // Proportional to CFL Ma: twice the Mach number, twice the shift.
-    std::vector<Eigen::Vector2d> doubled;
+    std::vector<RealVector<2>> doubled;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.2, doubled);
     EXPECT_NEAR(doubled[centreOf(scene)].x(), 2 * s.x(), 1e-15);
 }
@@ -65,7 +65,7 @@ TEST(ParticleShifting, SmallestEigenvalueOfARotatedMatrix) {
     EXPECT_NEAR(smallestEigenvalue<3>(a), 0.3, 1e-12);
     EXPECT_NEAR(smallestEigenvalue<3>(Eigen::Matrix3d::Identity().eval()), 1.0, 1e-15);
     const Eigen::Matrix2d r2 = Eigen::Rotation2Dd(0.4).toRotationMatrix();
-    const Eigen::Matrix2d b = r2 * Eigen::Vector2d(0.5, 0.9).asDiagonal() * r2.transpose();
+    const Eigen::Matrix2d b = r2 * RealVector<2>(0.5, 0.9).asDiagonal() * r2.transpose();
     EXPECT_NEAR(smallestEigenvalue<2>(b), 0.5, 1e-12);
 }
 
@@ -76,14 +76,14 @@ test::ParticleScene2D perturbedHalfSpace() {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> jitter(-0.15 * dx, 0.15 * dx);
     for (int i = -20; i <= 20; ++i)
-        for (int j = -15; j <= 0; ++j) scene.add(Eigen::Vector2d(i * dx + jitter(random), j * dx + jitter(random)), true);
+        for (int j = -15; j <= 0; ++j) scene.add(RealVector<2>(i * dx + jitter(random), j * dx + jitter(random)), true);
     scene.search();
     return scene;
 }
 
 TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
     test::ParticleScene2D scene = perturbedHalfSpace();
-    std::vector<Eigen::Vector2d> plain, treated;
+    std::vector<RealVector<2>> plain, treated;
     ShiftingSurface<2> surface;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, plain);
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, treated, &surface);
@@ -92,7 +92,7 @@ TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
     double plainNormal = 0, treatedNormal = 0, largestTreated = 0, plainOutward = 0, treatedOutward = 0;
     int top = 0, near = 0, inner = 0;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
-        const Eigen::Vector2d x = scene.particles.position[i];
+        const RealVector<2> x = scene.particles.position[i];
         if (std::abs(x.x()) > 8 * dx || x.y() < -10 * dx) continue;
         const double depth = -x.y();
         if (depth < 0.5 * dx) {  // the top row: on the surface, its normal about +y
@@ -105,9 +105,9 @@ TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
             ++near;
             EXPECT_NE(surface.region[i], ShiftingRegion::interior) << "at depth " << depth / dx << " dx";
             EXPECT_NEAR(treated[i].dot(surface.normal[i]), 0.0, 1e-12 * treated[i].norm() + 1e-300);
-            plainNormal = std::max(plainNormal, std::abs(plain[i].y()));
-            treatedNormal = std::max(treatedNormal, std::abs(treated[i].y()));
-            largestTreated = std::max(largestTreated, treated[i].norm());
+            plainNormal = std::max(plainNormal, double(std::abs(plain[i].y())));
+            treatedNormal = std::max(treatedNormal, double(std::abs(treated[i].y())));
+            largestTreated = std::max(largestTreated, double(treated[i].norm()));
             plainOutward += plain[i].y();
             treatedOutward += treated[i].y();
         }
@@ -133,13 +133,13 @@ TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
 TEST(ParticleShifting, FindsTheSurfaceOfADiscAllRoundAndNoneInside) {
     constexpr double radius = 20;  // in spacings
     test::ParticleScene2D scene = test::ringDisc(radius, dx);
-    std::vector<Eigen::Vector2d> shift;
+    std::vector<RealVector<2>> shift;
     ShiftingSurface<2> surface;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, shift, &surface);
     const double support = scene.kernel.support();
     int outer = 0, inner = 0;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
-        const Eigen::Vector2d x = scene.particles.position[i];
+        const RealVector<2> x = scene.particles.position[i];
         const double r = x.norm();
         if (r > (radius - 1) * dx) {  // the outer ring, all round
             ++outer;

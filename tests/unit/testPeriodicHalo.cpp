@@ -18,9 +18,9 @@ namespace {
 // along the axes asked; neighbour counts within `support` of each real particle.
 template <int Dim>
 std::vector<std::uint32_t> neighbourCounts(ParticleSet<Dim>& particles, PeriodicHalo<Dim>& halo,
-                                           const Eigen::Matrix<double, Dim, 1>& lower,
-                                           const Eigen::Matrix<double, Dim, 1>& upper, double support) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+                                           const RealVector<Dim>& lower,
+                                           const RealVector<Dim>& upper, double support) {
+    using Vector = RealVector<Dim>;
     halo.build(particles, support);
     CellList<Dim> cells(lower - Vector::Constant(support), upper + Vector::Constant(support), support, 2);
     cells.build(particles.position, particles.isFluid.data());
@@ -47,8 +47,8 @@ ParticleSet<2> lattice2D(int nx, int ny, double dx) {
 TEST(PeriodicHalo, UniformLatticeHasTheSameNeighbourCountEverywhere2D) {
     const double dx = 0.1, support = 2.6 * dx;
     ParticleSet<2> particles = lattice2D(10, 7, dx);
-    PeriodicHalo<2> halo({true, true}, Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, 0.7));
-    const auto counts = neighbourCounts(particles, halo, Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, 0.7), support);
+    PeriodicHalo<2> halo({true, true}, RealVector<2>(0, 0), RealVector<2>(1.0, 0.7));
+    const auto counts = neighbourCounts(particles, halo, RealVector<2>(0, 0), RealVector<2>(1.0, 0.7), support);
     // The infinite lattice: the points (i, j) != 0 with i^2 + j^2 < 2.6^2: 20 of them.
     int expected = 0;
     for (int i = -3; i <= 3; ++i)
@@ -70,9 +70,9 @@ TEST(PeriodicHalo, UniformLatticeHasTheSameNeighbourCountEverywhere3D) {
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i)
-                particles.position[static_cast<std::size_t>((k * n + j) * n + i)] = {(i + 0.5) * dx, (j + 0.5) * dx,
-                                                                                     (k + 0.5) * dx};
-    const Eigen::Vector3d lower(0, 0, 0), upper(n * dx, n * dx, n * dx);
+                particles.position[static_cast<std::size_t>((k * n + j) * n + i)] = {Real((i + 0.5) * dx), Real((j + 0.5) * dx),
+                                                                                     Real((k + 0.5) * dx)};
+    const RealVector<3> lower(0, 0, 0), upper(n * dx, n * dx, n * dx);
     PeriodicHalo<3> halo({true, true, true}, lower, upper);
     const auto counts = neighbourCounts(particles, halo, lower, upper, support);
     int expected = 0;
@@ -87,8 +87,8 @@ TEST(PeriodicHalo, OnlyThePeriodicAxisWraps) {
     // Periodic in x only: the rows at the y ends have fewer neighbours, every column the same.
     const double dx = 0.1, support = 2.6 * dx;
     ParticleSet<2> particles = lattice2D(8, 9, dx);
-    PeriodicHalo<2> halo({true, false}, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.8, 0.9));
-    const auto counts = neighbourCounts(particles, halo, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.8, 0.9), support);
+    PeriodicHalo<2> halo({true, false}, RealVector<2>(0, 0), RealVector<2>(0.8, 0.9));
+    const auto counts = neighbourCounts(particles, halo, RealVector<2>(0, 0), RealVector<2>(0.8, 0.9), support);
     for (int j = 0; j < 9; ++j)
         for (int i = 1; i < 8; ++i) EXPECT_EQ(counts[static_cast<std::size_t>(j * 8 + i)], counts[static_cast<std::size_t>(j * 8)]);
     EXPECT_LT(counts[0], counts[4 * 8]);
@@ -97,10 +97,10 @@ TEST(PeriodicHalo, OnlyThePeriodicAxisWraps) {
 TEST(PeriodicHalo, AParticleCrossingAFaceReappearsOnTheOtherSide) {
     const double dx = 0.1, support = 2.6 * dx;
     ParticleSet<2> particles = lattice2D(10, 10, dx);
-    PeriodicHalo<2> halo({true, true}, Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, 1.0));
+    PeriodicHalo<2> halo({true, true}, RealVector<2>(0, 0), RealVector<2>(1.0, 1.0));
     halo.build(particles, support);
     // Particle 9 (x = 0.95, y = 0.05) moves across the x = 1 face and the y = 0 face.
-    particles.position[9] += Eigen::Vector2d(0.1, -0.1);
+    particles.position[9] += RealVector<2>(0.1, -0.1);
     particles.id[9] = 1234;
     halo.build(particles, support);
     EXPECT_EQ(particles.size(), halo.realCount() + halo.ghostCount());
@@ -114,17 +114,17 @@ TEST(PeriodicHalo, AParticleCrossingAFaceReappearsOnTheOtherSide) {
         EXPECT_EQ(particles.id[halo.realCount() + k], particles.id[halo.source(k)]) << "a ghost has its source's id";
         if (halo.source(k) != 9) continue;
         ++ghosts;
-        const Eigen::Vector2d shift = particles.position[halo.realCount() + k] - particles.position[9];
+        const RealVector<2> shift = particles.position[halo.realCount() + k] - particles.position[9];
         EXPECT_TRUE(std::abs(shift.x() - 1.0) < 1e-12 || std::abs(shift.x()) < 1e-12);
         EXPECT_TRUE(std::abs(shift.y() + 1.0) < 1e-12 || std::abs(shift.y()) < 1e-12);
     }
     EXPECT_EQ(ghosts, 3);
     // refresh copies a changed value of the source to its ghosts.
-    particles.velocity[9] = Eigen::Vector2d(3, 4);
+    particles.velocity[9] = RealVector<2>(3, 4);
     halo.refresh(particles.velocity);
     for (std::size_t k = 0; k < halo.ghostCount(); ++k)
         if (halo.source(k) == 9) {
-            EXPECT_EQ(particles.velocity[halo.realCount() + k], Eigen::Vector2d(3, 4));
+            EXPECT_EQ(particles.velocity[halo.realCount() + k], RealVector<2>(3, 4));
         }
 }
 

@@ -20,7 +20,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 
 constexpr double dx = 0.1;
 constexpr double rho0 = 1000;
@@ -128,7 +128,7 @@ TEST(SolverWallsExtrapolation, WallRowsTakeNoPartInTheContinuityEquation) {
     parameters.c0 = 10;
 
     densityRates<2, DensityDiffusionModel::none, WallDensity::continuity>(p, scene.neighbours, parameters);
-    const std::vector<double> dynamicRates = p.densityRate;
+    const std::vector<Real> dynamicRates = p.densityRate;
     densityRates<2, DensityDiffusionModel::none, WallDensity::extrapolated>(p, scene.neighbours, parameters);
     std::size_t movingWalls = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {

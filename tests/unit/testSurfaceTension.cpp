@@ -161,8 +161,8 @@ TEST(SurfaceForcesMomentum, PairForcesAreAntisymmetric) {
             for (const auto& [Fij, Fji] :
                  {std::pair{akinci.pairForce(scene.particles, i, j, rij), akinci.pairForce(scene.particles, j, i, -rij)},
                   std::pair{pairwise.pairForce(scene.particles, i, j, rij), pairwise.pairForce(scene.particles, j, i, -rij)}}) {
-                largest = std::max(largest, Fij.norm());
-                worst = std::max(worst, (Fij + Fji).norm());
+                largest = std::max(largest, double(Fij.norm()));
+                worst = std::max(worst, double((Fij + Fji).norm()));
             }
             ++pairs;
         }
@@ -194,7 +194,7 @@ double outerRingRadialForce(const test::ParticleScene2D& scene, Model& model, do
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector x = scene.particles.position[i];
         if (x.norm() < R - scene.spacing) continue;
-        radial += model.forceOn(scene.particles, i, scene.neighbours.of(i)).dot(x.normalized());
+        radial += toDouble(model.forceOn(scene.particles, i, scene.neighbours.of(i))).dot(x.normalized());
     }
     return radial;
 }

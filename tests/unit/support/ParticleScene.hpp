@@ -18,7 +18,7 @@
 namespace meniscus::test {
 
 struct ParticleScene2D {
-    using Vector = Eigen::Vector2d;
+    using Vector = RealVector<2>;
 
     ParticleScene2D(double dx, double rho0) : kernel(1.3 * dx), spacing(dx), referenceDensity(rho0) {}
 
