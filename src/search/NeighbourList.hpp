@@ -202,7 +202,7 @@ private:
         // By a quarter: the capacity is kept from step to step, so the growth factor is
         // memory held for the whole run (doubling left up to half of the list unused: 3D
         // dam break, 1,264 bytes a particle at 108k). reserve() first: resize() alone
-        // would Real the capacity in libstdc++ whatever size it is asked for.
+        // would double the capacity in libstdc++ whatever size it is asked for.
         void grow(std::size_t atLeast) {
             const std::size_t size = std::max(atLeast, index.size() + index.size() / 4);
             index.reserve(size);
