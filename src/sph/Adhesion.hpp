@@ -12,6 +12,7 @@
 // prescribed (constant/boundaryProperties), so only the fluid side is applied; the reaction
 // is what the wallForce function object would have to add to measure it.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -28,10 +29,10 @@ namespace meniscus {
 
 template <int Dim>
 struct AkinciAdhesion {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
     // betaOfGroup: beta per group index of constant/domain (0 for no adhesion).
-    AkinciAdhesion(std::vector<double> betaOfGroup, double support)
+    AkinciAdhesion(std::vector<Real> betaOfGroup, Real support)
         : betaOfGroup(std::move(betaOfGroup)), kernel(support) {}
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i,
@@ -56,16 +57,16 @@ struct AkinciAdhesion {
 
     // F_ik of wall particle k on fluid particle i, r_ik = x_i - x_k.
     Vector wallForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t k, const Vector& rik) const {
-        const double beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
+        const Real beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
         if (beta == 0.0) return Vector::Zero();
-        const double r = rik.norm();
-        const double A = kernel.value(r);
+        const Real r = rik.norm();
+        const Real A = kernel.value(r);
         if (A == 0.0) return Vector::Zero();
-        const double psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
+        const Real psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
         return (-beta * p.mass[i] * psi * A / r) * rik;
     }
 
-    std::vector<double> betaOfGroup;
+    std::vector<Real> betaOfGroup;
     AkinciAdhesionKernel<Dim> kernel;
 };
 
@@ -73,13 +74,13 @@ struct AkinciAdhesion {
 template <int Dim>
 struct NoCohesion {
     void prepare(const ParticleSet<Dim>&, const NeighbourList&) {}
-    Eigen::Matrix<double, Dim, 1> forceOn(const ParticleSet<Dim>&, std::size_t,
+    Eigen::Matrix<Real, Dim, 1> forceOn(const ParticleSet<Dim>&, std::size_t,
                                           const NeighbourList::Neighbours&) const {
-        return Eigen::Matrix<double, Dim, 1>::Zero();
+        return Eigen::Matrix<Real, Dim, 1>::Zero();
     }
-    PairTerms<Eigen::Matrix<double, Dim, 1>> pairTerms(const ParticleSet<Dim>&, std::size_t, std::size_t,
-                                                       const Eigen::Matrix<double, Dim, 1>&) const {
-        return {Eigen::Matrix<double, Dim, 1>::Zero(), Eigen::Matrix<double, Dim, 1>::Zero()};
+    PairTerms<Eigen::Matrix<Real, Dim, 1>> pairTerms(const ParticleSet<Dim>&, std::size_t, std::size_t,
+                                                       const Eigen::Matrix<Real, Dim, 1>&) const {
+        return {Eigen::Matrix<Real, Dim, 1>::Zero(), Eigen::Matrix<Real, Dim, 1>::Zero()};
     }
 };
 
@@ -89,7 +90,7 @@ struct NoCohesion {
 // (PairSurfaceModel) takes the fluid pairs and the adhesion the wall pairs of one pair sweep,
 // over either storage of the list; another model gathers, with the adhesion, from both sides.
 template <int Dim, class Model>
-double addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
+Real addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                                    Model& model, const AkinciAdhesion<Dim>& adhesion) {
     model.prepare(particles, neighbours);
     if constexpr (PairSurfaceModel<Model, Dim>) {
@@ -100,7 +101,7 @@ double addSurfaceAndAdhesionForces(ParticleSet<Dim>& particles, const NeighbourL
         });
     } else {
         return addFluidForces(particles, neighbours, [&](std::size_t i, const NeighbourList::Neighbours& list) {
-            return Eigen::Matrix<double, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
+            return Eigen::Matrix<Real, Dim, 1>(model.forceOn(particles, i, list) + adhesion.forceOn(particles, i, list));
         });
     }
 }

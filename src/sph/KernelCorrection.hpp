@@ -16,12 +16,13 @@
 // antisymmetric, so momentum is conserved as without the correction.
 // At a free surface M_i loses about half along the normal (its smallest eigenvalue lambda_i
 // falls to 0.5, Marrone et al. 2010 use lambda < 0.75 to detect the surface) and L_i would
-// double the push of the particles below. There L_i is blended back to the identity:
+// Real the push of the particles below. There L_i is blended back to the identity:
 //   L_i = I + s (M_i^-1 - I),  s = 0 for lambda_i <= 0.75, 1 for lambda_i >= 0.9, linear between,
 // so the correction acts in the bulk and next to generalized walls (whose particles complete
 // the support), and the surface keeps the plain sum. Walls get no matrix of their own:
 // a fluid-wall pair uses the fluid particle's L_i.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -33,25 +34,25 @@
 namespace meniscus {
 
 struct KernelCorrectionBlend {
-    static constexpr double surfaceEigenvalue = 0.75;  // below: no correction (Marrone 2010's surface)
-    static constexpr double fullEigenvalue = 0.9;      // above: the full M^-1
+    static constexpr Real surfaceEigenvalue = 0.75;  // below: no correction (Marrone 2010's surface)
+    static constexpr Real fullEigenvalue = 0.9;      // above: the full M^-1
 };
 
 // L_i of every fluid particle (the identity for walls) from the step's list.
 template <int Dim>
 void kernelGradientCorrections(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
-                               std::vector<Eigen::Matrix<double, Dim, Dim>>& correction) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    using Matrix = Eigen::Matrix<double, Dim, Dim>;
+                               std::vector<Eigen::Matrix<Real, Dim, Dim>>& correction) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    using Matrix = Eigen::Matrix<Real, Dim, Dim>;
     correction.resize(particles.size());
     const Vector* position = particles.position.data();
-    const double* mass = particles.mass.data();
+    const Real* mass = particles.mass.data();
     const std::uint8_t* isFluid = particles.isFluid.data();
-    const double* volume = perParticleValues<double>(neighbours, particles.size(), [&](std::size_t i) {
+    const Real* volume = perParticleValues<Real>(neighbours, particles.size(), [&](std::size_t i) {
         return mass[i] / particles.density[i];
     });
     Matrix* out = correction.data();
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         const Vector rij = position[i] - position[j];
         const Matrix outer = -F * (rij * rij.transpose());
         return PairTerms<Matrix>{volume[j] * outer, volume[i] * outer};
@@ -59,14 +60,14 @@ void kernelGradientCorrections(const ParticleSet<Dim>& particles, const Neighbou
     sumOverPairs(neighbours, particles.size(), Matrix::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; },
                  pair, [&](std::size_t i, const Matrix& moment) {
                      out[i].setIdentity();
-                     if (!isFluid[i]) return 0.0;
-                     const double lambda = smallestEigenvalue<Dim>(moment);
-                     const double s = std::clamp((lambda - KernelCorrectionBlend::surfaceEigenvalue) /
+                     if (!isFluid[i]) return Real(0);
+                     const Real lambda = smallestEigenvalue<Dim>(moment);
+                     const Real s = std::clamp((lambda - KernelCorrectionBlend::surfaceEigenvalue) /
                                                      (KernelCorrectionBlend::fullEigenvalue -
                                                       KernelCorrectionBlend::surfaceEigenvalue),
                                                  0.0, 1.0);
                      if (s > 0) out[i] += s * (moment.inverse() - Matrix::Identity());
-                     return 0.0;
+                     return Real(0);
                  });
 }
 

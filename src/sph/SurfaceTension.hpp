@@ -21,6 +21,7 @@
 // walls is Akinci's eq. 6-7, the wetting step of issue 5, not here yet).
 // The constants, their 2D counterparts and the continuum relations: doc/surface-tension.md.
 
+#include "core/Real.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -45,25 +46,25 @@ namespace meniscus {
 // C > 0 is attraction; C < 0, for r < 0.2729 h_c, a short-range repulsion.
 template <int Dim>
 struct AkinciCohesionKernel {
-    explicit AkinciCohesionKernel(double support)
+    explicit AkinciCohesionKernel(Real support)
         : supportRadius(support),
           constant(Dim == 3 ? 32.0 / (std::numbers::pi * std::pow(support, 9))
                             : 25280.0 / (627.0 * std::numbers::pi * std::pow(support, 8))),
           offset(std::pow(support, 6) / 64.0) {}
 
-    double value(double r) const {
-        if (!(r > 0.0) || r > supportRadius) return 0.0;
-        const double t = supportRadius - r;
-        const double product = t * t * t * r * r * r;
+    Real value(Real r) const {
+        if (!(r > 0.0) || r > supportRadius) return Real(0);
+        const Real t = supportRadius - r;
+        const Real product = t * t * t * r * r * r;
         return 2.0 * r > supportRadius ? constant * product : constant * (2.0 * product - offset);
     }
 
     // The continuum relation of the cohesion term for a flat surface, sigma = factor gamma
     // rho0^2 h_c^2: 3D (pi/8) int r^4 C dr = 21/7040 (as issue 5 quotes it), 2D
     // (1/3) int r^3 C dr = 395 / (25536 pi) (doc/surface-tension.md).
-    static constexpr double continuumFactor = Dim == 3 ? 21.0 / 7040.0 : 395.0 / (25536.0 * std::numbers::pi);
+    static constexpr Real continuumFactor = Dim == 3 ? 21.0 / 7040.0 : 395.0 / (25536.0 * std::numbers::pi);
 
-    double supportRadius, constant, offset;
+    Real supportRadius, constant, offset;
 };
 
 // Akinci's adhesion kernel (their eq. 7), for the wetting step:
@@ -72,16 +73,16 @@ struct AkinciCohesionKernel {
 // 0.0157754; 2D: a = (13/1200) / h_c^2.25, the same integral over the plane.
 template <int Dim>
 struct AkinciAdhesionKernel {
-    explicit AkinciAdhesionKernel(double support)
+    explicit AkinciAdhesionKernel(Real support)
         : supportRadius(support),
           constant(Dim == 3 ? 0.007 / std::pow(support, 3.25) : (13.0 / 1200.0) / std::pow(support, 2.25)) {}
 
-    double value(double r) const {
-        if (2.0 * r <= supportRadius || r > supportRadius) return 0.0;
-        return constant * std::pow(std::max(0.0, -4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius), 0.25);
+    Real value(Real r) const {
+        if (2.0 * r <= supportRadius || r > supportRadius) return Real(0);
+        return constant * std::pow(std::max(Real(0), Real(-4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius)), 0.25);
     }
 
-    double supportRadius, constant;
+    Real supportRadius, constant;
 };
 
 // The surface tension of a flat surface of a fluid of density rho0 whose particles attract
@@ -91,17 +92,17 @@ struct AkinciAdhesionKernel {
 // Simpson's rule over 2000 intervals (f may have kinks at support/2: 2000 is even, so one
 // falls on a node).
 template <int Dim, class PairFunction>
-double flatSurfaceTension(PairFunction f, double rho0, double support) {
+Real flatSurfaceTension(PairFunction f, Real rho0, Real support) {
     constexpr int intervals = 2000;
-    const double step = support / intervals;
+    const Real step = support / intervals;
     const int power = Dim == 3 ? 4 : 3;
-    double sum = 0.0;
+    Real sum = 0.0;
     for (int k = 0; k <= intervals; ++k) {
-        const double r = k * step;
-        const double weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+        const Real r = k * step;
+        const Real weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
         sum += weight * std::pow(r, power) * f(r);
     }
-    const double integral = sum * step / 3.0;
+    const Real integral = sum * step / 3.0;
     return (Dim == 3 ? std::numbers::pi / 8.0 : 1.0 / 3.0) * rho0 * rho0 * integral;
 }
 
@@ -111,15 +112,15 @@ double flatSurfaceTension(PairFunction f, double rho0, double support) {
 // of the list: j's term is V_i grad_j W_ji = -V_i F r_ij.
 template <int Dim>
 void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
-                     std::vector<Eigen::Matrix<double, Dim, 1>>& gradient) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+                     std::vector<Eigen::Matrix<Real, Dim, 1>>& gradient) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = particles.size();
     gradient.resize(n);
     const std::uint8_t* isFluid = particles.isFluid.data();
     const Vector* position = particles.position.data();
-    const double* volume = perParticleValues<double>(
+    const Real* volume = perParticleValues<Real>(
         neighbours, n, [&](std::size_t i) { return particles.mass[i] / particles.density[i]; });
-    const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+    const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         if (!(isFluid[i] && isFluid[j])) return PairTerms<Vector>{Vector::Zero(), Vector::Zero()};
         const Vector rij = position[i] - position[j];
         return PairTerms<Vector>{(volume[j] * F) * rij, (volume[i] * F) * Vector(-rij)};
@@ -127,16 +128,16 @@ void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& nei
     sumOverPairs(neighbours, n, Vector::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; }, pair,
                  [&](std::size_t i, const Vector& sum) {
                      gradient[i] = isFluid[i] ? sum : Vector::Zero();
-                     return 0.0;
+                     return Real(0);
                  });
 }
 
 // F_i = sum over the fluid neighbours j of model.pairForce(i, j, r_ij): the force of a
 // pairwise model (akinci, pairwise); walls take no part in cohesion.
 template <class Model, int Dim>
-Eigen::Matrix<double, Dim, 1> sumOfFluidPairForces(const Model& model, const ParticleSet<Dim>& p, std::size_t i,
+Eigen::Matrix<Real, Dim, 1> sumOfFluidPairForces(const Model& model, const ParticleSet<Dim>& p, std::size_t i,
                                                    const NeighbourList::Neighbours& list) {
-    Eigen::Matrix<double, Dim, 1> force = Eigen::Matrix<double, Dim, 1>::Zero();
+    Eigen::Matrix<Real, Dim, 1> force = Eigen::Matrix<Real, Dim, 1>::Zero();
     for (std::uint32_t k = 0; k < list.count; ++k) {
         const std::uint32_t j = list.index[k];
         if (p.isFluid[j]) force += model.pairForce(p, i, j, p.position[i] - p.position[j]);
@@ -153,28 +154,28 @@ Eigen::Matrix<double, Dim, 1> sumOfFluidPairForces(const Model& model, const Par
 // it pushes them out and apart (testSurfaceTension checks the sign on a disc). F_ji = -F_ij for equal masses: momentum is conserved.
 template <int Dim>
 struct AkinciSurfaceTension {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-    AkinciSurfaceTension(double gamma, double rho0, double support)
+    AkinciSurfaceTension(Real gamma, Real rho0, Real support)
         : gamma(gamma), rho0(rho0), cohesion(support) {}
 
     // The normals' pre-pass, for the positions of the step.
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         colourGradients(particles, neighbours, normal);
-        const double scale = -cohesion.supportRadius;
+        const Real scale = -cohesion.supportRadius;
         for (Vector& n : normal) n *= scale;
     }
 
     // F_ij and F_ji of the fluid pair (i, j): K_ij is symmetric, the curvature term changes
     // sign with n_i - n_j and the cohesion with r_ij; each side keeps its own mass.
     PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
-        const double r = rij.norm();
-        const double K = 2.0 * rho0 / (p.density[i] + p.density[j]);
+        const Real r = rij.norm();
+        const Real K = 2.0 * rho0 / (p.density[i] + p.density[j]);
         const Vector difference = normal[i] - normal[j];
         Vector toI = -gamma * p.mass[i] * difference;
         Vector toJ = gamma * p.mass[j] * difference;
         if (r > 0.0) {
-            const double cohesionOverR = cohesion.value(r) / r;
+            const Real cohesionOverR = cohesion.value(r) / r;
             toI -= (gamma * p.mass[i] * p.mass[j] * cohesionOverR) * rij;
             toJ += (gamma * p.mass[j] * p.mass[i] * cohesionOverR) * rij;
         }
@@ -189,7 +190,7 @@ struct AkinciSurfaceTension {
         return sumOfFluidPairForces(*this, p, i, list);
     }
 
-    double gamma, rho0;
+    Real gamma, rho0;
     AkinciCohesionKernel<Dim> cohesion;
     std::vector<Vector> normal;
 };
@@ -198,14 +199,14 @@ struct AkinciSurfaceTension {
 // (a_i = F_i / m_i as the seed wrote it); antisymmetric for equal masses.
 template <int Dim, class Kernel>
 struct PairwiseCohesion {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-    PairwiseCohesion(double alpha, const Kernel& kernel) : alpha(alpha), kernel(kernel) {}
+    PairwiseCohesion(Real alpha, const Kernel& kernel) : alpha(alpha), kernel(kernel) {}
 
     void prepare(const ParticleSet<Dim>&, const NeighbourList&) {}
 
     PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
-        const double W = kernel.value(rij.norm());
+        const Real W = kernel.value(rij.norm());
         return {(-alpha * p.mass[j] * W) * rij, (alpha * p.mass[i] * W) * rij};
     }
 
@@ -217,7 +218,7 @@ struct PairwiseCohesion {
         return sumOfFluidPairForces(*this, p, i, list);
     }
 
-    double alpha;
+    Real alpha;
     Kernel kernel;
 };
 
@@ -244,10 +245,10 @@ struct PairwiseCohesion {
 // tutorials/surfaceTension/staticDroplet2D measures it.)
 template <int Dim>
 struct ContinuumSurfaceForce {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
-    static constexpr double normalThreshold = 0.1;  // |grad c| h above which a particle has a normal
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
+    static constexpr Real normalThreshold = 0.1;  // |grad c| h above which a particle has a normal
 
-    ContinuumSurfaceForce(double sigma, double h) : sigma(sigma), minimumGradient(normalThreshold / h) {}
+    ContinuumSurfaceForce(Real sigma, Real h) : sigma(sigma), minimumGradient(normalThreshold / h) {}
 
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         colourGradients(particles, neighbours, gradient);
@@ -256,7 +257,7 @@ struct ContinuumSurfaceForce {
         hasNormal.resize(n);
         curvature.assign(n, 0.0);
         for (std::size_t i = 0; i < n; ++i) {
-            const double length = gradient[i].norm();
+            const Real length = gradient[i].norm();
             hasNormal[i] = length > minimumGradient ? 1 : 0;
             unitNormal[i] = hasNormal[i] ? Vector(gradient[i] / length) : Vector::Zero();
         }
@@ -265,14 +266,14 @@ struct ContinuumSurfaceForce {
         // terms for j are i's with i and j swapped (r_ji = -r_ij, the same F).
         const std::uint8_t* isFluid = particles.isFluid.data();
         const Vector* position = particles.position.data();
-        const double* volume = perParticleValues<double>(
+        const Real* volume = perParticleValues<Real>(
             neighbours, n, [&](std::size_t i) { return particles.mass[i] / particles.density[i]; });
-        const auto terms = [&](std::size_t i, std::size_t j, const Vector& rij, double F) {
-            const double along = rij.dot(unitNormal[i]);  // grad_i W_ij = F r_ij, F <= 0
+        const auto terms = [&](std::size_t i, std::size_t j, const Vector& rij, Real F) {
+            const Real along = rij.dot(unitNormal[i]);  // grad_i W_ij = F r_ij, F <= 0
             return Eigen::Vector2d(volume[j] * F * (unitNormal[j] - unitNormal[i]).dot(rij),
                                    -(volume[j] * F * (rij.squaredNorm() - along * along)));
         };
-        const auto pair = [&](std::size_t i, std::uint32_t j, double F) {
+        const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
             if (!(isFluid[i] && isFluid[j] && hasNormal[i] && hasNormal[j]))
                 return PairTerms<Eigen::Vector2d>{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
             const Vector rij = position[i] - position[j];
@@ -280,10 +281,10 @@ struct ContinuumSurfaceForce {
         };
         sumOverPairs(neighbours, n, Eigen::Vector2d::Zero().eval(), [&](std::size_t i) { return hasNormal[i] != 0; },
                      pair, [&](std::size_t i, const Eigen::Vector2d& sums) {
-                         const double divergence = sums[0], normalisation = sums[1];
+                         const Real divergence = sums[0], normalisation = sums[1];
                          curvature[i] =
                              hasNormal[i] && normalisation > 0.0 ? -(Dim - 1) * divergence / normalisation : 0.0;
-                         return 0.0;
+                         return Real(0);
                      });
     }
 
@@ -292,7 +293,7 @@ struct ContinuumSurfaceForce {
         return (2.0 * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
     }
 
-    double sigma, minimumGradient;
+    Real sigma, minimumGradient;
     // Applied to grad c, the unit normals and hasNormal after they are computed, before the
     // curvature: the walls' contact-angle condition (sph/WallContactAngle.hpp); empty: none.
     std::function<void(const ParticleSet<Dim>&, const NeighbourList&, std::vector<Vector>&, std::vector<Vector>&,
@@ -300,16 +301,16 @@ struct ContinuumSurfaceForce {
         correctNormals;
     std::vector<Vector> gradient, unitNormal;
     std::vector<std::uint8_t> hasNormal;
-    std::vector<double> curvature;
+    std::vector<Real> curvature;
 };
 
 // a_i += F_i / m_i for every fluid particle, F_i = force(i, its neighbours); returns the
 // largest |a_i| of the fluid afterwards (the force time-step limit). The one sweep of the
 // surface forces (this file's models, and adhesion with them: sph/Adhesion.hpp).
 template <int Dim, class Force>
-double addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Force& force) {
+Real addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Force& force) {
     const std::size_t n = particles.size();
-    double largest2 = 0.0;
+    Real largest2 = 0.0;
 #pragma omp parallel for schedule(dynamic, NeighbourList::blockSize) reduction(max : largest2)
     for (std::size_t i = 0; i < n; ++i) {
         if (!particles.isFluid[i]) continue;
@@ -321,8 +322,8 @@ double addFluidForces(ParticleSet<Dim>& particles, const NeighbourList& neighbou
 
 // A model whose force is a sum of pair forces given for both particles of a pair.
 template <class Model, int Dim>
-concept PairSurfaceModel = requires(const Model& model, const ParticleSet<Dim>& p, const Eigen::Matrix<double, Dim, 1>& r) {
-    { model.pairTerms(p, std::size_t{0}, std::size_t{0}, r) } -> std::same_as<PairTerms<Eigen::Matrix<double, Dim, 1>>>;
+concept PairSurfaceModel = requires(const Model& model, const ParticleSet<Dim>& p, const Eigen::Matrix<Real, Dim, 1>& r) {
+    { model.pairTerms(p, std::size_t{0}, std::size_t{0}, r) } -> std::same_as<PairTerms<Eigen::Matrix<Real, Dim, 1>>>;
 };
 
 // addFluidForces for pair forces, over either storage of the list (search/PairSums.hpp):
@@ -330,15 +331,15 @@ concept PairSurfaceModel = requires(const Model& model, const ParticleSet<Dim>& 
 // is j; a_i += F_i / m_i for the fluid; returns the fluid's largest |a_i| after. pairForce
 // gives every pair's terms, wall pairs included (zero where a model has none).
 template <int Dim, class PairForce>
-double addFluidPairForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const PairForce& pairForce) {
-    using Vector = Eigen::Matrix<double, Dim, 1>;
+Real addFluidPairForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, const PairForce& pairForce) {
+    using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::uint8_t* isFluid = particles.isFluid.data();
     const Vector* position = particles.position.data();
-    const double largest2 = sumOverPairs(
+    const Real largest2 = sumOverPairs(
         neighbours, particles.size(), Vector::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; },
-        [&](std::size_t i, std::uint32_t j, double) { return pairForce(i, j, Vector(position[i] - position[j])); },
+        [&](std::size_t i, std::uint32_t j, Real) { return pairForce(i, j, Vector(position[i] - position[j])); },
         [&](std::size_t i, const Vector& force) {
-            if (!isFluid[i]) return 0.0;
+            if (!isFluid[i]) return Real(0);
             particles.acceleration[i] += force / particles.mass[i];
             return particles.acceleration[i].squaredNorm();
         });
@@ -348,12 +349,12 @@ double addFluidPairForces(ParticleSet<Dim>& particles, const NeighbourList& neig
 // The model's forces, after its pre-pass: pair by pair for a pair model (fluid pairs only),
 // else each fluid particle's gather.
 template <int Dim, class Model>
-double addSurfaceForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, Model& model) {
+Real addSurfaceForces(ParticleSet<Dim>& particles, const NeighbourList& neighbours, Model& model) {
     model.prepare(particles, neighbours);
     if constexpr (PairSurfaceModel<Model, Dim>) {
         const std::uint8_t* isFluid = particles.isFluid.data();
         return addFluidPairForces(particles, neighbours, [&](std::size_t i, std::uint32_t j, const auto& rij) {
-            using Vector = Eigen::Matrix<double, Dim, 1>;
+            using Vector = Eigen::Matrix<Real, Dim, 1>;
             if (!(isFluid[i] && isFluid[j])) return PairTerms<Vector>{Vector::Zero(), Vector::Zero()};
             return model.pairTerms(particles, i, j, rij);
         });
