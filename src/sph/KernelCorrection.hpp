@@ -65,7 +65,7 @@ void kernelGradientCorrections(const ParticleSet<Dim>& particles, const Neighbou
                      const Real s = std::clamp((lambda - KernelCorrectionBlend::surfaceEigenvalue) /
                                                      (KernelCorrectionBlend::fullEigenvalue -
                                                       KernelCorrectionBlend::surfaceEigenvalue),
-                                                 0.0, 1.0);
+                                                 Real(0), Real(1));
                      if (s > 0) out[i] += s * (moment.inverse() - Matrix::Identity());
                      return Real(0);
                  });
