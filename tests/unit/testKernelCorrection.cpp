@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 namespace meniscus {
@@ -62,6 +63,20 @@ std::vector<Vector> accelerationsOf(test::ParticleScene2D& scene, bool corrected
 
 bool inBulk(const Vector& x, double support) { return x.cwiseAbs().maxCoeff() < 10 * dx - support - 0.5 * dx; }
 
+// max |value_i - exact| / |exact| over the bulk of the block of block(10, ...).
+template <class T>
+double largestBulkError(const test::ParticleScene2D& scene, const std::vector<T>& values, const T& exact) {
+    const auto norm = [](const T& v) {
+        if constexpr (std::is_arithmetic_v<T>) return std::abs(v);
+        else return v.norm();
+    };
+    double largest = 0;
+    for (std::size_t i = 0; i < scene.particles.size(); ++i)
+        if (inBulk(scene.particles.position[i], scene.kernel.support()))
+            largest = std::max(largest, double(norm(T(values[i] - exact)) / norm(exact)));
+    return largest;
+}
+
 TEST(KernelCorrection, TheLatticeMomentIsShortAndTheCorrectionItsInverse) {
     test::ParticleScene2D scene = block(10, 0, PairStorage::bothSides);
     std::vector<Matrix> correction;
@@ -86,15 +101,9 @@ TEST(KernelCorrection, TheCorrectedPressureForceOfALinearFieldIsExactInTheBulk) 
         const std::vector<Vector> plain = accelerationsOf(scene, false);
         const std::vector<Vector> corrected = accelerationsOf(scene, true);
         const Vector exact = -pressureGradient / rho0;  // du/dt = -grad p / rho
-        double plainError = 0, correctedError = 0;
-        for (std::size_t i = 0; i < scene.particles.size(); ++i) {
-            if (!inBulk(scene.particles.position[i], scene.kernel.support())) continue;
-            plainError = std::max(plainError, (plain[i] - exact).norm() / exact.norm());
-            correctedError = std::max(correctedError, (corrected[i] - exact).norm() / exact.norm());
-        }
         // The plain force is 2.6% short; the corrected one exact to round-off.
-        EXPECT_NEAR(plainError, 0.026, 0.002);
-        EXPECT_LT(correctedError, 1e-10);
+        EXPECT_NEAR(largestBulkError(scene, plain, exact), 0.026, 0.002);
+        EXPECT_LT(largestBulkError(scene, corrected, exact), 1e-10);
     }
 }
 
@@ -169,14 +178,8 @@ TEST(KernelCorrection, TheCorrectedContinuityRateOfALinearVelocityIsExactInTheBu
         const std::vector<double> plain = densityRatesOf(scene, false);
         const std::vector<double> corrected = densityRatesOf(scene, true);
         const double exact = -rho0 * velocityGradient.trace();
-        double plainError = 0, correctedError = 0;
-        for (std::size_t i = 0; i < scene.particles.size(); ++i) {
-            if (!inBulk(scene.particles.position[i], scene.kernel.support())) continue;
-            plainError = std::max(plainError, std::abs(plain[i] - exact) / std::abs(exact));
-            correctedError = std::max(correctedError, std::abs(corrected[i] - exact) / std::abs(exact));
-        }
-        EXPECT_NEAR(plainError, 0.026, 0.002);
-        EXPECT_LT(correctedError, 1e-10);
+        EXPECT_NEAR(largestBulkError(scene, plain, exact), 0.026, 0.002);
+        EXPECT_LT(largestBulkError(scene, corrected, exact), 1e-10);
     }
 }
 
