@@ -16,7 +16,7 @@
 // antisymmetric, so momentum is conserved as without the correction.
 // At a free surface M_i loses about half along the normal (its smallest eigenvalue lambda_i
 // falls to 0.5, Marrone et al. 2010 use lambda < 0.75 to detect the surface) and L_i would
-// Real the push of the particles below. There L_i is blended back to the identity:
+// double the push of the particles below. There L_i is blended back to the identity:
 //   L_i = I + s (M_i^-1 - I),  s = 0 for lambda_i <= 0.75, 1 for lambda_i >= 0.9, linear between,
 // so the correction acts in the bulk and next to generalized walls (whose particles complete
 // the support), and the surface keeps the plain sum. Walls get no matrix of their own:
@@ -26,7 +26,9 @@
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
-#include "sph/ParticleShifting.hpp"
+#include "sph/SmallestEigenvalue.hpp"
+
+#include <Eigen/Dense>  // inverse
 
 #include <algorithm>
 #include <vector>
