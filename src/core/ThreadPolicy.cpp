@@ -1,13 +1,41 @@
 #include "core/ThreadPolicy.hpp"
 
+#include <omp.h>
+#include <sched.h>
+
 #include <cstdlib>
 #include <unistd.h>
+#include <vector>
 
 namespace meniscus {
+
+namespace {
+
+// With OMP_PROC_BIND set, the runtime has bound this (the initial) thread to its first
+// place before main(), and a re-executed program inherits that one-place mask: its threads
+// would all share one core (measured: 2 threads at the speed of 1). The union of the places,
+// which the runtime derived from the mask the program was started with (or which the user
+// gave in OMP_PLACES), is the mask to re-execute with.
+void restoreMaskOfAllPlaces() {
+    const int places = omp_get_num_places();
+    if (places <= 0) return;
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    for (int place = 0; place < places; ++place) {
+        std::vector<int> processors(static_cast<std::size_t>(omp_get_place_num_procs(place)));
+        omp_get_place_proc_ids(place, processors.data());
+        for (const int processor : processors)
+            if (processor >= 0 && processor < CPU_SETSIZE) CPU_SET(processor, &mask);
+    }
+    if (CPU_COUNT(&mask) > 0) sched_setaffinity(0, sizeof(mask), &mask);
+}
+
+}  // namespace
 
 void usePassiveThreadWaitUnlessSet(char* argv[]) {
     if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
     if (setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
+    restoreMaskOfAllPlaces();
     execv("/proc/self/exe", argv);
     // execv returns only on failure: run on, with the runtime's default policy.
 }

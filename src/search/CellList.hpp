@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace meniscus {
@@ -57,8 +58,16 @@ public:
     // In parallel, and the same result for any thread count: each thread takes a fixed range
     // of particles and counts them by cell; a cell's slots go to the threads in order, so
     // within a cell the particles stay in index order (a stable counting sort, as one thread
-    // would do it). The prefix sums are taken over fixed ranges of cells in parallel. The
-    // arrays keep their capacity from build to build (no allocation once warm).
+    // would do it). The arrays keep their capacity from build to build (no allocation once
+    // warm).
+    // What each thread touches follows its particles, which are nearly in cell order (the
+    // solver re-orders them every few steps): it counts into the window of cells its
+    // particles occupy (not all cells: a dam-break tank has four times more cells than
+    // particles), and it takes the prefix sums over the cells from its first particle's cell
+    // to the next thread's, so the cell starts it writes are those its particles' searches
+    // read. On this machine a cache line written by one core costs the other about 220 ns
+    // (benchmarks/results/throughput.md, session 8): a split of the cells into equal halves
+    // left most of the fluid's cell starts to be written by one thread and read by both.
     void build(const std::vector<Vector>& positions, const std::uint8_t* active = nullptr) {
         const std::size_t n = positions.size();
         const std::size_t cells = cellCount_;
@@ -70,26 +79,47 @@ public:
         const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
         threadSlots_.resize(threads * cells);
         rangeTotals_.resize(threads);
+        windows_.resize(threads);
         const Vector* x = positions.data();
 #pragma omp parallel
         {
             const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
             const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
             const std::size_t first = n * t / team, last = n * (t + 1) / team;
-            const std::size_t firstCell = cells * t / team, lastCell = cells * (t + 1) / team;
-            std::uint32_t* slots = threadSlots_.data() + t * cells;  // counts, then next free slots
-            std::fill(slots, slots + cells, 0u);
+            std::uint32_t low = std::numeric_limits<std::uint32_t>::max(), high = 0;
             for (std::size_t i = first; i < last; ++i) {
                 const std::uint32_t c = cellIndex(x[i]);
                 cellOfParticle_[i] = c;
-                ++slots[c];
+                low = std::min(low, c);
+                high = std::max(high, c);
             }
+            windows_[t] = first < last ? Window{low, high + 1} : Window{0, 0};
+            std::uint32_t* slots = threadSlots_.data() + t * cells;  // counts, then next free slots
+            std::fill(slots + windows_[t].first, slots + windows_[t].last, 0u);
+            for (std::size_t i = first; i < last; ++i) ++slots[cellOfParticle_[i]];
 #pragma omp barrier
+            // The thread's cells: from its first particle's cell to the next thread's (kept
+            // increasing: between re-orderings the particles are only nearly in cell order).
+            const auto cellSplit = [&](std::size_t u) -> std::size_t {
+                if (u == team) return cells;
+                std::size_t split = 0;
+                for (std::size_t v = 1; v <= u; ++v)
+                    if (n * v / team < n) split = std::max<std::size_t>(split, cellOfParticle_[n * v / team]);
+                return split;
+            };
+            const std::size_t firstCell = cellSplit(t), lastCell = cellSplit(t + 1);
+            // A thread's count of cell c, zero outside the window it cleared.
+            const auto slotOf = [&](std::size_t u, std::size_t c) -> std::uint32_t* {
+                return c >= windows_[u].first && c < windows_[u].last ? threadSlots_.data() + u * cells + c : nullptr;
+            };
             // Each thread's cells: the total of its range, then (offset by the ranges before)
             // the first slot of every (cell, thread).
             std::uint32_t total = 0;
-            for (std::size_t c = firstCell; c < lastCell; ++c)
-                for (std::size_t u = 0; u < team; ++u) total += threadSlots_[u * cells + c];
+            for (std::size_t u = 0; u < team; ++u) {
+                const std::size_t from = std::max<std::size_t>(firstCell, windows_[u].first);
+                const std::size_t to = std::min<std::size_t>(lastCell, windows_[u].last);
+                for (std::size_t c = from; c < to; ++c) total += threadSlots_[u * cells + c];
+            }
             rangeTotals_[t] = total;
 #pragma omp barrier
             std::uint32_t next = 0;
@@ -97,9 +127,11 @@ public:
             for (std::size_t c = firstCell; c < lastCell; ++c) {
                 cellStart_[c] = next;
                 for (std::size_t u = 0; u < team; ++u) {
-                    const std::uint32_t count = threadSlots_[u * cells + c];
-                    threadSlots_[u * cells + c] = next;
-                    next += count;
+                    if (std::uint32_t* slot = slotOf(u, c)) {
+                        const std::uint32_t count = *slot;
+                        *slot = next;
+                        next += count;
+                    }
                 }
             }
             if (t + 1 == team) cellStart_[cells] = next;
@@ -235,6 +267,11 @@ private:
     std::vector<std::uint32_t> sorted_;
     std::vector<std::uint32_t> threadSlots_;  // per thread and cell: counts, then next slots (build)
     std::vector<std::uint32_t> rangeTotals_;  // per thread: particles in its range of cells (build)
+    struct Window {
+        std::size_t first;
+        std::size_t last;
+    };
+    std::vector<Window> windows_;  // per thread: the cells its particles occupy (build)
 };
 
 }  // namespace meniscus

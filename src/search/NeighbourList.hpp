@@ -35,8 +35,11 @@
 
 #include <Eigen/Core>
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -109,9 +112,15 @@ public:
         blocks_.resize((n + blockSize - 1) / blockSize);
         const Vector* x = positions.data();
         const std::size_t blocks = blocks_.size();
-        // Dynamic: on a shared machine a descheduled thread's blocks are taken by the others.
-#pragma omp parallel for schedule(dynamic, 1)
-        for (std::size_t b = 0; b < blocks; ++b) {
+        blockPairs_.resize(blocks);
+        blockTouched_.resize(blocks);
+        // The blocks of each thread: the partition of the last build (the same rows, about
+        // the same work), so each thread searches the rows it swept and integrated.
+#pragma omp parallel
+        {
+            const BlockRange range = threadBlocks(static_cast<std::size_t>(omp_get_thread_num()),
+                                                  static_cast<std::size_t>(omp_get_num_threads()));
+        for (std::size_t b = range.first; b < range.last; ++b) {
             Block& block = blocks_[b];
             std::size_t used = 0;
             for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
@@ -175,7 +184,46 @@ public:
                 squareRootsInPlace(w, count_[i]);
                 for (std::uint32_t k = 0; k < count_[i]; ++k) w[k] = weight(w[k]);
             }
+            blockPairs_[b] = used;
+            // The particles the block's pairs name (its rows and their j), for the range of
+            // the sweeps' accumulators each thread touches (touchedParticles).
+            std::uint32_t low = static_cast<std::uint32_t>(blockBegin(b));
+            std::uint32_t high = static_cast<std::uint32_t>(blockEnd(b));
+            for (std::size_t k = 0; k < used; ++k) {
+                low = std::min(low, block.index[k]);
+                high = std::max(high, block.index[k] + 1);
+            }
+            blockTouched_[b] = {low, high};
         }
+        }
+        partitionRows();
+    }
+
+    // The rows [first, last) of thread t of a team: contiguous, whole blocks, with about
+    // equal work (stored pairs, plus rowCost a row for the stencil's cell rows), from the
+    // last build's counts. Contiguous rather than blocks dealt round-robin: this machine's
+    // two cores exchange a cache line in about 220 ns (a ping-pong between two threads:
+    // 440 ns a round trip), so every loop of a step gives each thread the same particles
+    // (the build, the pair sweeps, and, with schedule(static) over the rows, the
+    // integration), and the data a thread reads is the data it wrote
+    // (benchmarks/results/throughput.md, session 8). Depends only on the list and the team
+    // size, so a rerun on as many threads gives the same bits.
+    struct RowRange {
+        std::size_t first;
+        std::size_t last;
+    };
+    RowRange threadRows(std::size_t t, std::size_t team) const {
+        const BlockRange blocks = threadBlocks(t, team);
+        return {std::min(size(), blocks.first * blockSize), std::min(size(), blocks.last * blockSize)};
+    }
+
+    // The particles [first, last) whose sums the pairs of thread t's rows (threadRows) add
+    // to: its rows and their neighbours. A thread clears and fills only these of its copy
+    // of the accumulators (search/PairSums.hpp): with contiguous rows in cell order they are
+    // its rows and a few rows of cells beyond, not the whole particle set.
+    RowRange touchedParticles(std::size_t t, std::size_t team) const {
+        if (team == partitionTeam_ && touched_.size() == team) return touched_[t];
+        return touchedByBlocks(threadBlocks(t, team));
     }
 
     // sqrt of the kept squared distances, four at a time where AVX is there: a std::sqrt loop
@@ -196,6 +244,50 @@ public:
     }
 
 private:
+    struct BlockRange {
+        std::size_t first;
+        std::size_t last;
+    };
+
+    RowRange touchedByBlocks(BlockRange blocks) const {
+        std::uint32_t low = std::numeric_limits<std::uint32_t>::max(), high = 0;
+        for (std::size_t b = blocks.first; b < blocks.last; ++b) {
+            low = std::min(low, blockTouched_[b].low);
+            high = std::max(high, blockTouched_[b].high);
+        }
+        if (high == 0) return {0, 0};
+        return {low, high};
+    }
+
+    // Equal numbers of blocks when there is no partition for this team yet.
+    BlockRange threadBlocks(std::size_t t, std::size_t team) const {
+        const std::size_t blocks = blocks_.size();
+        if (partitionTeam_ != team || partition_.size() != team + 1 || partition_.back() != blocks)
+            return {blocks * t / team, blocks * (t + 1) / team};
+        return {partition_[t], partition_[t + 1]};
+    }
+
+    // A row's cost beside its pairs: the stencil's cell rows and the row's own bookkeeping,
+    // about as much as this many pairs (a guess; the partition is not sensitive to it).
+    static constexpr std::size_t rowCost = 4;
+
+    void partitionRows() {
+        const std::size_t team = static_cast<std::size_t>(omp_get_max_threads());
+        const std::size_t blocks = blocks_.size();
+        std::size_t total = 0;
+        for (std::size_t b = 0; b < blocks; ++b) total += blockPairs_[b] + rowCost * (blockEnd(b) - blockBegin(b));
+        partition_.assign(team + 1, blocks);
+        partition_[0] = 0;
+        std::size_t sum = 0, t = 1;
+        for (std::size_t b = 0; b < blocks && t < team; ++b) {
+            sum += blockPairs_[b] + rowCost * (blockEnd(b) - blockBegin(b));
+            while (t < team && sum * team >= total * t) partition_[t++] = b + 1;
+        }
+        partitionTeam_ = team;
+        touched_.resize(team);
+        for (std::size_t u = 0; u < team; ++u) touched_[u] = touchedByBlocks({partition_[u], partition_[u + 1]});
+    }
+
     struct Block {
         std::vector<std::uint32_t> index;
         std::vector<Real> weight;
@@ -216,6 +308,15 @@ private:
     std::vector<std::uint32_t> first_;
     std::vector<std::uint32_t> count_;
     std::vector<std::uint32_t> rank_;  // position of each particle in the cell order (once)
+    std::vector<std::size_t> blockPairs_;  // pairs stored in each block (last build)
+    struct Touched {
+        std::uint32_t low;
+        std::uint32_t high;
+    };
+    std::vector<Touched> blockTouched_;  // the particles each block's pairs name: [low, high)
+    std::vector<std::size_t> partition_;   // first block of each thread, then the block count
+    std::size_t partitionTeam_ = 0;
+    std::vector<RowRange> touched_;  // touchedParticles of each thread of partitionTeam_
     PairStorage storage_ = PairStorage::bothSides;
     mutable ScratchBuffer scratch_;
     mutable ScratchBuffer particleValues_;

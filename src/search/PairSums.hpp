@@ -73,14 +73,17 @@ Real sumOverPairs(const NeighbourList& list, std::size_t particleCount, const T&
 #pragma omp parallel reduction(max : largest)
     {
         const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
-        T* const own = copies + static_cast<std::size_t>(omp_get_thread_num()) * particleCount;
-        for (std::size_t i = 0; i < particleCount; ++i) new (own + i) T(zero);
+        const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+        T* const own = copies + thread * particleCount;
+        const NeighbourList::RowRange touched = list.touchedParticles(thread, team);
+        for (std::size_t i = touched.first; i < touched.last; ++i) new (own + i) T(zero);
 #pragma omp barrier
-        // Blocks dealt round-robin, not on demand: which thread's copy a term lands in then
-        // depends only on the thread count, so a rerun on as many threads gives the same
-        // bits. With dynamic the copies' rounding changed from run to run.
-#pragma omp for schedule(static, NeighbourList::blockSize)
-        for (std::size_t i = 0; i < rows; ++i) {
+        // The list's partition, not on demand: which thread's copy a term lands in then
+        // depends only on the list and the thread count, so a rerun on as many threads
+        // gives the same bits (with dynamic the copies' rounding changed from run to run),
+        // and each thread reads the rows it built (NeighbourList::threadRows).
+        const NeighbourList::RowRange ownRows = list.threadRows(thread, team);
+        for (std::size_t i = ownRows.first; i < ownRows.last; ++i) {
             T sumI = zero;
             const NeighbourList::Neighbours neighbours = list.of(i);
             for (std::uint32_t k = 0; k < neighbours.count; ++k) {
@@ -91,10 +94,15 @@ Real sumOverPairs(const NeighbourList& list, std::size_t particleCount, const T&
             }
             own[i] += sumI;
         }
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < rows; ++i) {
-            T total = copies[i];
-            for (std::size_t t = 1; t < team; ++t) total += copies[t * particleCount + i];
+#pragma omp barrier
+        // Each thread totals its own rows: its copy is then read where it was written.
+        for (std::size_t i = ownRows.first; i < ownRows.last; ++i) {
+            // Only the copies whose thread touched i: the others were not cleared.
+            T total = zero;
+            for (std::size_t t = 0; t < team; ++t) {
+                const NeighbourList::RowRange range = list.touchedParticles(t, team);
+                if (i >= range.first && i < range.last) total += copies[t * particleCount + i];
+            }
             largest = std::max(largest, Real(finish(i, total)));
         }
     }

@@ -176,11 +176,31 @@ std::vector<RealVector<Dim>> randomParticles(std::size_t n, std::vector<std::uin
     return positions;
 }
 
+// The build's per-thread windows and cell splits (CellList::build) follow the particles'
+// order: random particles (every thread's window spans the domain) and particles in cell
+// order then moved by up to half a cell, as between two re-orderings of a run (windows
+// overlap a little, the splits fall at the threads' first particles) must both give the
+// one-thread list.
 template <int Dim>
-void sameListForAnyThreadCount(std::size_t n, double support) {
+void sameListForAnyThreadCount(std::size_t n, double support, bool nearlyInCellOrder) {
     using Vector = RealVector<Dim>;
     std::vector<std::uint8_t> active;
-    const std::vector<Vector> positions = randomParticles<Dim>(n, active);
+    std::vector<Vector> positions = randomParticles<Dim>(n, active);
+    if (nearlyInCellOrder) {
+        CellList<Dim> cells(Vector::Zero(), Vector::Ones(), support, 2);
+        cells.build(positions, active.data());
+        std::vector<Vector> ordered(n);
+        std::vector<std::uint8_t> orderedActive(n);
+        std::mt19937 random(5);
+        std::uniform_real_distribution<double> jitter(-0.25 * support, 0.25 * support);
+        for (std::size_t k = 0; k < n; ++k) {
+            ordered[k] = positions[cells.cellOrder()[k]];
+            for (int d = 0; d < Dim; ++d) ordered[k][d] += Real(jitter(random));
+            orderedActive[k] = active[cells.cellOrder()[k]];
+        }
+        positions = ordered;
+        active = orderedActive;
+    }
     const int threadsBefore = omp_get_max_threads();
     std::vector<std::uint32_t> oneThread;
     for (int threads : {1, 2, 3, 7}) {
@@ -220,7 +240,9 @@ void followCellOrderIsANewBuild(std::size_t n, double support) {
 
 }  // namespace
 
-TEST(CellList, SameListForAnyThreadCountIn2D) { sameListForAnyThreadCount<2>(5000, 0.05); }
-TEST(CellList, SameListForAnyThreadCountIn3D) { sameListForAnyThreadCount<3>(5000, 0.12); }
+TEST(CellList, SameListForAnyThreadCountIn2D) { sameListForAnyThreadCount<2>(5000, 0.05, false); }
+TEST(CellList, SameListForAnyThreadCountIn3D) { sameListForAnyThreadCount<3>(5000, 0.12, false); }
+TEST(CellList, SameListForAnyThreadCountNearlyInCellOrderIn2D) { sameListForAnyThreadCount<2>(5000, 0.05, true); }
+TEST(CellList, SameListForAnyThreadCountNearlyInCellOrderIn3D) { sameListForAnyThreadCount<3>(5000, 0.12, true); }
 TEST(CellList, FollowCellOrderGivesTheListOfANewBuildIn2D) { followCellOrderIsANewBuild<2>(3000, 0.05); }
 TEST(CellList, FollowCellOrderGivesTheListOfANewBuildIn3D) { followCellOrderIsANewBuild<3>(3000, 0.12); }

@@ -322,7 +322,47 @@ TEST_P(HalfNeighbourList, SameRatesAsBothSidesWithPeriodicGhosts) {
     expectSameRates(cloud);
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, HalfNeighbourList, ::testing::Values(1, 2));
+// The sweeps' partition (NeighbourList::threadRows): contiguous whole blocks that cover the
+// rows in order, each thread's pairs within one block's of an equal share, and each thread's
+// touched particles (the accumulators it clears) holding its rows and every j of their pairs.
+TEST_P(HalfNeighbourList, ThreadRowsCoverTheRowsWithEqualWorkAndTouchedHoldsEveryPair) {
+    Cloud<2> cloud(80);
+    const NeighbourList& list = cloud.once;
+    const std::size_t team = static_cast<std::size_t>(GetParam());
+    std::size_t total = 0, largestBlock = 0;
+    for (std::size_t b = 0; b < list.blockCount(); ++b) {
+        std::size_t block = 0;
+        for (std::size_t i = list.blockBegin(b); i < list.blockEnd(b); ++i) block += list.of(i).count;
+        total += block;
+        largestBlock = std::max(largestBlock, block);
+    }
+    ASSERT_GT(list.blockCount(), 20u);
+    std::size_t next = 0;
+    for (std::size_t t = 0; t < team; ++t) {
+        const NeighbourList::RowRange rows = list.threadRows(t, team);
+        EXPECT_EQ(rows.first, next) << "thread " << t;
+        EXPECT_EQ(rows.first % NeighbourList::blockSize, 0u);
+        next = rows.last;
+        const NeighbourList::RowRange touched = list.touchedParticles(t, team);
+        std::size_t pairs = 0;
+        for (std::size_t i = rows.first; i < rows.last; ++i) {
+            const NeighbourList::Neighbours neighbours = list.of(i);
+            pairs += neighbours.count;
+            EXPECT_TRUE(i >= touched.first && i < touched.last) << "row " << i;
+            for (std::uint32_t k = 0; k < neighbours.count; ++k)
+                EXPECT_TRUE(neighbours.index[k] >= touched.first && neighbours.index[k] < touched.last)
+                    << "pair " << i << ", " << neighbours.index[k];
+        }
+        // Rows weigh their pairs plus a few (NeighbourList::rowCost): at most one block off
+        // the equal share, with room for that row cost.
+        EXPECT_LE(std::abs(static_cast<double>(pairs) - static_cast<double>(total) / static_cast<double>(team)),
+                  2.0 * static_cast<double>(largestBlock))
+            << "thread " << t;
+    }
+    EXPECT_EQ(next, list.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, HalfNeighbourList, ::testing::Values(1, 2, 3));
 
 }  // namespace
 }  // namespace meniscus
