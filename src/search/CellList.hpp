@@ -124,15 +124,44 @@ public:
 #pragma omp barrier
             std::uint32_t next = 0;
             for (std::size_t u = 0; u < t; ++u) next += rangeTotals_[u];
-            for (std::size_t c = firstCell; c < lastCell; ++c) {
-                cellStart_[c] = next;
+            // By stretches of cells that lie in the same threads' windows: most cells lie in
+            // one window or in none (a tank's empty upper half), which then take a plain loop
+            // or a fill instead of a test per thread and cell.
+            for (std::size_t c = firstCell; c < lastCell;) {
+                std::size_t end = lastCell, inside = 0, only = 0;
                 for (std::size_t u = 0; u < team; ++u) {
-                    if (std::uint32_t* slot = slotOf(u, c)) {
-                        const std::uint32_t count = *slot;
-                        *slot = next;
-                        next += count;
+                    const Window& window = windows_[u];
+                    if (window.first > c) end = std::min(end, window.first);
+                    else if (window.last > c) {
+                        end = std::min(end, window.last);
+                        ++inside;
+                        only = u;
                     }
                 }
+                if (inside == 0) {
+                    std::fill(cellStart_.begin() + static_cast<std::ptrdiff_t>(c),
+                              cellStart_.begin() + static_cast<std::ptrdiff_t>(end), next);
+                } else if (inside == 1) {
+                    std::uint32_t* counts = threadSlots_.data() + only * cells;
+                    for (std::size_t k = c; k < end; ++k) {
+                        cellStart_[k] = next;
+                        const std::uint32_t count = counts[k];
+                        counts[k] = next;
+                        next += count;
+                    }
+                } else {
+                    for (std::size_t k = c; k < end; ++k) {
+                        cellStart_[k] = next;
+                        for (std::size_t u = 0; u < team; ++u) {
+                            if (std::uint32_t* slot = slotOf(u, k)) {
+                                const std::uint32_t count = *slot;
+                                *slot = next;
+                                next += count;
+                            }
+                        }
+                    }
+                }
+                c = end;
             }
             if (t + 1 == team) cellStart_[cells] = next;
 #pragma omp barrier
