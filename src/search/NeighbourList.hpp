@@ -99,12 +99,8 @@ public:
         // With ghosts the forward stencil would miss a ghost in the cells behind.
         const bool forward = once && n == positions.size();
         const std::uint32_t realCount = static_cast<std::uint32_t>(n);
-        if (once) {
-            const std::vector<std::uint32_t>& order = cells.cellOrder();
-            rank_.resize(positions.size());
-#pragma omp parallel for schedule(static)
-            for (std::size_t k = 0; k < order.size(); ++k) rank_[order[k]] = static_cast<std::uint32_t>(k);
-        }
+        const std::vector<std::uint32_t>& order = cells.cellOrder();
+        if (once) rank_.resize(positions.size());
         const std::uint32_t* rank = rank_.data();
         const std::uint32_t* sortedBase = cells.cellOrder().data();
         first_.resize(n);
@@ -118,6 +114,11 @@ public:
         // the same work), so each thread searches the rows it swept and integrated.
 #pragma omp parallel
         {
+            // The ranks first, in the same parallel region (one start of the threads fewer).
+            if (once) {
+#pragma omp for schedule(static)
+                for (std::size_t k = 0; k < order.size(); ++k) rank_[order[k]] = static_cast<std::uint32_t>(k);
+            }
             const BlockRange range = threadBlocks(static_cast<std::size_t>(omp_get_thread_num()),
                                                   static_cast<std::size_t>(omp_get_num_threads()));
         for (std::size_t b = range.first; b < range.last; ++b) {
