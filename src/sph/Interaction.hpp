@@ -11,6 +11,7 @@
 #include "search/PairSums.hpp"
 #include "sph/DensityDiffusion.hpp"
 #include "sph/EquationOfState.hpp"
+#include "sph/KernelCorrection.hpp"  // correctedGradient
 #include "sph/WallDensity.hpp"
 
 #include <algorithm>
@@ -29,17 +30,6 @@ struct InteractionParameters {
     Real diffusionDelta = 0;   // the delta of density diffusion (sph/DensityDiffusion.hpp)
     DensityDiffusionModel diffusionModel = DensityDiffusionModel::none;
 };
-
-// The pair's corrected kernel gradient (sph/KernelCorrection.hpp): (L_i + L_j) / 2 grad_i W_ij
-// between fluid particles, antisymmetric as grad_i W_ij is; against a wall, which has no L of
-// its own, the fluid particle's.
-template <int Dim>
-Eigen::Matrix<Real, Dim, 1> correctedGradient(const Eigen::Matrix<Real, Dim, Dim>* correction,
-                                                const std::uint8_t* isFluid, std::size_t i, std::uint32_t j,
-                                                const Eigen::Matrix<Real, Dim, 1>& gradW) {
-    if (isFluid[i] && isFluid[j]) return 0.5 * ((correction[i] + correction[j]) * gradW);
-    return (isFluid[i] ? correction[i] : correction[j]) * gradW;
-}
 
 // Separate density and force sweeps, because every integrator (Solver.cpp) advances the
 // density with the newest velocity before the pressure is needed:

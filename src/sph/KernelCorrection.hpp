@@ -73,4 +73,15 @@ void kernelGradientCorrections(const ParticleSet<Dim>& particles, const Neighbou
                  });
 }
 
+// The pair's corrected kernel gradient: (L_i + L_j) / 2 grad_i W_ij
+// between fluid particles, antisymmetric as grad_i W_ij is; against a wall, which has no L of
+// its own, the fluid particle's.
+template <int Dim>
+Eigen::Matrix<Real, Dim, 1> correctedGradient(const Eigen::Matrix<Real, Dim, Dim>* correction,
+                                                const std::uint8_t* isFluid, std::size_t i, std::uint32_t j,
+                                                const Eigen::Matrix<Real, Dim, 1>& gradW) {
+    if (isFluid[i] && isFluid[j]) return 0.5 * ((correction[i] + correction[j]) * gradW);
+    return (isFluid[i] ? correction[i] : correction[j]) * gradW;
+}
+
 }  // namespace meniscus

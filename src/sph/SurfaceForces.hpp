@@ -70,6 +70,10 @@ public:
                 how << "sigma as given; curvature of Adami, Hu & Adams 2010 (normals where |grad c| > "
                     << ContinuumSurfaceForce<Dim>::normalThreshold << " / h)";
                 auto& csf = model_.template emplace<ContinuumSurfaceForce<Dim>>(sigma_, kernel.h);
+                csf.correctedColourGradient = settings.correctedColourGradient;
+                if (settings.correctedColourGradient)
+                    how << "; colour gradient with the kernel-gradient correction (L_i + L_j) / 2 grad W "
+                           "(Bonet & Lok 1999)";
                 addWallContactAngle(csf, wetting, kernel.h, spacing, how);
                 break;
             }

@@ -1,6 +1,7 @@
 #pragma once
 // constant/surfaceProperties (DESIGN.md): the surface-tension model and its coefficient,
 //   surfaceTension { model akinci; sigma 0.0728; }
+//   surfaceTension { model csf; sigma 0.0728; correction kernelGradient; }  // none | kernelGradient
 //   // none | akinci | pairwise | csf | surfaceStress | surfaceEnergy
 // sigma in N/m (akinci, csf, surfaceStress, surfaceEnergy), or the model's raw coefficient `gamma` (akinci's gamma,
 // pairwise's alpha). A case without the file has no surface tension. The conversion of
@@ -25,6 +26,9 @@ struct SurfaceTensionSettings {
     SurfaceTensionModel model = SurfaceTensionModel::none;
     std::optional<double> sigma;  // N/m
     std::optional<double> gamma;  // the model's own coefficient (akinci gamma, pairwise alpha)
+    // csf only: `correction kernelGradient;` computes grad c with the kernel-gradient
+    // correction (sph/SurfaceTension.hpp, ContinuumSurfaceForce); none by default.
+    bool correctedColourGradient = false;
     std::string file;             // where they came from, for the log
 };
 

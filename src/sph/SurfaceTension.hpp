@@ -25,6 +25,7 @@
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
+#include "sph/KernelCorrection.hpp"  // csf's optional corrected colour gradient
 
 #include <Eigen/Core>
 
@@ -110,9 +111,17 @@ Real flatSurfaceTension(PairFunction f, Real rho0, Real support) {
 // gradient of the colour (the kernel sum of the fluid's volume), which at a free surface
 // points into the fluid with |grad c| ~ 1 / support; 0 for wall particles. Either storage
 // of the list: j's term is V_i grad_j W_ji = -V_i F r_ij.
+// `correction` (optional): L_i of every particle (sph/KernelCorrection.hpp); each pair then
+// takes (L_i + L_j) / 2 grad_i W_ij, the pressure term's corrected gradient. The sum stays
+// antisymmetric in the pair, so the colour that the surface layer's grad c adds up to across
+// a flat surface is the flux of the pairs through a plane in the bulk, half the kernel's
+// first moment: M_nn / 2 with the plain sum (the lattice's M_nn = 0.974 at h = 1.3 dx), the
+// continuum's 1/2 with the correction, as the corrected pressure force of the bulk is
+// exact (testSurfaceTension).
 template <int Dim>
 void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
-                     std::vector<Eigen::Matrix<Real, Dim, 1>>& gradient) {
+                     std::vector<Eigen::Matrix<Real, Dim, 1>>& gradient,
+                     const Eigen::Matrix<Real, Dim, Dim>* correction = nullptr) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = particles.size();
     gradient.resize(n);
@@ -123,6 +132,10 @@ void colourGradients(const ParticleSet<Dim>& particles, const NeighbourList& nei
     const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
         if (!(isFluid[i] && isFluid[j])) return PairTerms<Vector>{Vector::Zero(), Vector::Zero()};
         const Vector rij = position[i] - position[j];
+        if (correction) {
+            const Vector gradW = correctedGradient(correction, isFluid, i, j, Vector(F * rij));
+            return PairTerms<Vector>{volume[j] * gradW, -volume[i] * gradW};
+        }
         return PairTerms<Vector>{(volume[j] * F) * rij, (volume[i] * F) * Vector(-rij)};
     };
     sumOverPairs(neighbours, n, Vector::Zero().eval(), [&](std::size_t i) { return isFluid[i] != 0; }, pair,
@@ -243,6 +256,12 @@ struct PairwiseCohesion {
 // holds exactly half of the integral of |grad c| across it (which is 1); doubling the force
 // density there restores the jump sigma kappa. (doc/surface-tension.md; the Laplace jump of
 // tutorials/surfaceTension/staticDroplet2D measures it.)
+// correctedColourGradient (`correction kernelGradient;` in surfaceTension): grad c with the
+// pair-mean corrected kernel gradient (colourGradients), L_i of these positions computed
+// here; for runs whose pressure term is corrected too (pressureGradient in sphSchemes):
+// the plain sum of the lattice adds up to 0.974 of the colour jump across the surface, as
+// the plain pressure force is 0.974 of grad p, so the two errors cancel in the Laplace jump;
+// correcting only the pressure lowers the jump by that factor.
 template <int Dim>
 struct ContinuumSurfaceForce {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
@@ -251,7 +270,12 @@ struct ContinuumSurfaceForce {
     ContinuumSurfaceForce(Real sigma, Real h) : sigma(sigma), minimumGradient(normalThreshold / h) {}
 
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
-        colourGradients(particles, neighbours, gradient);
+        if (correctedColourGradient) {
+            kernelGradientCorrections(particles, neighbours, colourCorrection);
+            colourGradients(particles, neighbours, gradient, colourCorrection.data());
+        } else {
+            colourGradients(particles, neighbours, gradient);
+        }
         const std::size_t n = particles.size();
         unitNormal.resize(n);
         hasNormal.resize(n);
@@ -294,6 +318,8 @@ struct ContinuumSurfaceForce {
     }
 
     Real sigma, minimumGradient;
+    bool correctedColourGradient = false;
+    std::vector<Eigen::Matrix<Real, Dim, Dim>> colourCorrection;  // its L_i
     // Applied to grad c, the unit normals and hasNormal after they are computed, before the
     // curvature: the walls' contact-angle condition (sph/WallContactAngle.hpp); empty: none.
     std::function<void(const ParticleSet<Dim>&, const NeighbourList&, std::vector<Vector>&, std::vector<Vector>&,

@@ -2,9 +2,10 @@
 // TimeStepLimit.hpp): the Akinci kernels' normalisations in 2D and 3D and their continuum
 // relations, the normals of a flat free surface, momentum conservation of the pair forces,
 // zero net force on a disc, the direction of the curvature force, the CSF curvature of a
-// disc, the settings' errors and the calibration table.
+// disc, csf's corrected colour gradient, the settings' errors and the calibration table.
 
 #include "core/Dictionary.hpp"
+#include "sph/KernelCorrection.hpp"
 #include "sph/Kernels.hpp"
 #include "sph/SurfaceCalibration.hpp"
 #include "sph/SurfaceSettings.hpp"
@@ -246,6 +247,73 @@ TEST(ContinuumSurfaceForce, CurvatureOfADisc) {
     }
 }
 
+// The colour that the grad c of a flat surface's layer adds up to, per unit length of the
+// surface: sum of V_i (grad c_i)_y over the column 19 dx < x < 20 dx of block(40, 20) above
+// the plane y = 10 dx, over the column's width. The column's pairs above the plane cancel
+// (the sum is antisymmetric), so it is the flux of the pairs through the plane, in the bulk:
+// half the first moment of the kernel gradient, -M_yy / 2 with the plain sum (the lattice's
+// M_yy = 0.974), -1/2 with the corrected one, the continuum's c(bulk) - c(surface) = 1/2.
+double colourJumpAcrossTheTop(const test::ParticleScene2D& scene, const std::vector<Vector>& gradient, double dx) {
+    double sum = 0;
+    for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+        const Vector x = scene.particles.position[i];
+        if (x.x() > 19 * dx && x.x() < 20 * dx && x.y() > 10 * dx)
+            sum += scene.particles.mass[i] / scene.particles.density[i] * gradient[i].y();
+    }
+    return sum / dx;
+}
+
+TEST(ContinuumSurfaceForce, TheCorrectedColourGradientAddsUpToTheContinuumJumpAcrossASurface) {
+    // csf's force is 2 sigma kappa grad c V: its total across the surface is 2 sigma kappa
+    // times the colour jump above. The plain sum gives M_yy = 0.974 of it, as the plain
+    // pressure force of the bulk gives 0.974 grad p (testKernelCorrection); with
+    // (L_i + L_j) / 2 both are exact.
+    const double dx = 0.01;
+    test::ParticleScene2D scene = block(40, 20, dx);
+    std::vector<Eigen::Matrix2d> correction;
+    kernelGradientCorrections(scene.particles, scene.neighbours, correction);
+    const double bulkMoment = 1 / correction[20 * 20 + 10](1, 1);  // the particle at (20.5, 10.5) dx
+    ASSERT_NEAR(bulkMoment, 0.974, 0.001);
+    std::vector<Vector> plain, corrected;
+    colourGradients(scene.particles, scene.neighbours, plain);
+    colourGradients(scene.particles, scene.neighbours, corrected, correction.data());
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, plain, dx), -bulkMoment / 2, 1e-10);
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, corrected, dx), -0.5, 1e-10);
+
+    // The csf model's own pass (correctedColourGradient) gives the corrected one.
+    ContinuumSurfaceForce<2> csf(0.07, scene.kernel.h);
+    csf.correctedColourGradient = true;
+    csf.prepare(scene.particles, scene.neighbours);
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, csf.gradient, dx), -0.5, 1e-10);
+}
+
+TEST(ContinuumSurfaceForce, TheCorrectedColourGradientStaysAntisymmetric) {
+    // A jittered disc, each L_i its own: with the pair's mean (L_i + L_j) / 2 the terms of a
+    // pair cancel, sum_i V_i grad c_i = 0 (a closed surface); L_i alone would not.
+    for (PairStorage storage : {PairStorage::bothSides, PairStorage::once}) {
+        test::ParticleScene2D scene = disc(12, 0.01, 0.2, 0.02);
+        if (storage == PairStorage::once)
+            scene.neighbours.build(scene.cells, scene.particles.position, scene.kernel.support(),
+                                   scene.particles.isFluid.data(), gradientWeight(scene.kernel), 0, PairStorage::once);
+        std::vector<Eigen::Matrix2d> correction;
+        kernelGradientCorrections(scene.particles, scene.neighbours, correction);
+        std::vector<Vector> gradient;
+        colourGradients(scene.particles, scene.neighbours, gradient, correction.data());
+        Vector sum = Vector::Zero();
+        double magnitude = 0, changed = 0;
+        std::vector<Vector> plain;
+        colourGradients(scene.particles, scene.neighbours, plain);
+        for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+            const double volume = scene.particles.mass[i] / scene.particles.density[i];
+            sum += volume * gradient[i];
+            magnitude += volume * gradient[i].norm();
+            changed = std::max(changed, (gradient[i] - plain[i]).norm() / plain[i].norm());
+        }
+        EXPECT_LT(sum.norm(), 1e-12 * magnitude);
+        EXPECT_GT(changed, 0.01);  // the correction does act on the disordered disc
+    }
+}
+
 Dictionary parse(const std::string& text) { return Dictionary::parse(text, "constant/surfaceProperties"); }
 
 std::string errorOf(const std::string& text) {
@@ -279,6 +347,15 @@ TEST(SurfaceSettings, ReadsTheModelsAndRejectsWhatCannotBeMeant) {
     EXPECT_NE(errorOf("surfaceTension { model csf; gamma 1; }").find("keyword: gamma"), std::string::npos);
     EXPECT_NE(errorOf("surfaceTension { model pairwise; sigma 0.07; }").find("keyword: sigma"), std::string::npos);
     EXPECT_NE(errorOf("surfaceTension { model akinci; sigam 0.07; }").find("sigma"), std::string::npos);
+    // csf's corrected colour gradient: none by default, kernelGradient on request, an error
+    // naming the choices for anything else and for the other models.
+    EXPECT_FALSE(readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; }")).correctedColourGradient);
+    EXPECT_TRUE(readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; correction kernelGradient; }"))
+                    .correctedColourGradient);
+    EXPECT_NE(errorOf("surfaceTension { model csf; sigma 0.07; correction kernel; }").find("none or kernelGradient"),
+              std::string::npos);
+    EXPECT_NE(errorOf("surfaceTension { model akinci; sigma 0.07; correction kernelGradient; }").find("csf's only"),
+              std::string::npos);
     // The wetting entry is read by sph/AdhesionSettings.hpp (testAdhesion).
     EXPECT_EQ(errorOf("wetting { tank { contactAngle 60; } }"), "");
 }
