@@ -58,10 +58,10 @@ struct AkinciAdhesion {
     // F_ik of wall particle k on fluid particle i, r_ik = x_i - x_k.
     Vector wallForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t k, const Vector& rik) const {
         const Real beta = betaOfGroup[static_cast<std::size_t>(p.group[k])];
-        if (beta == 0.0) return Vector::Zero();
+        if (beta == Real(0)) return Vector::Zero();
         const Real r = rik.norm();
         const Real A = kernel.value(r);
-        if (A == 0.0) return Vector::Zero();
+        if (A == Real(0)) return Vector::Zero();
         const Real psi = p.mass[k];  // Psi_k = rho0 V_k, V_k = m_k / rho0
         return (-beta * p.mass[i] * psi * A / r) * rik;
     }

@@ -210,7 +210,7 @@ public:
           eos_(inputs.eos),
           gravity_(inputs.gravity),
           deltaHC0_(delta * h * c0),
-          eta2_(0.01 * h * h) {
+          eta2_(Real(0.01) * h * h) {
         static_assert(Model != DensityDiffusionModel::none, "no term to evaluate for model none");
         if constexpr (Model == DensityDiffusionModel::antuono)
             if (!gradient_)
@@ -230,17 +230,17 @@ public:
         if constexpr (Model == DensityDiffusionModel::antuono) {
             const Vector& gradientI = isFluid_[i] ? gradient_[i] : gradient_[j];
             const Vector& gradientJ = isFluid_[j] ? gradient_[j] : gradient_[i];
-            return deltaHC0_ * (-F) * (2.0 * (rhoj - rhoi) + (gradientI + gradientJ).dot(rij));
+            return deltaHC0_ * (-F) * (Real(2) * (rhoj - rhoi) + (gradientI + gradientJ).dot(rij));
         } else {
             Real difference = rhoj - rhoi;
             if constexpr (Model == DensityDiffusionModel::fourtakas) {
                 const Real hydrostaticPressureDifference = -rho0G_.dot(rij);  // p^H_j - p^H_i
-                difference -= hydrostaticPressureDifference * 0.5 *
+                difference -= hydrostaticPressureDifference * Real(0.5) *
                               (eos_->densityPerPressure(rhoi, pressure_[i]) +
                                eos_->densityPerPressure(rhoj, pressure_[j]));
             }
             const Real r2 = rij.squaredNorm();
-            return 2.0 * deltaHC0_ * difference * (-r2 * F) / (r2 + eta2_);
+            return Real(2) * deltaHC0_ * difference * (-r2 * F) / (r2 + eta2_);
         }
     }
 

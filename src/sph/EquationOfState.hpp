@@ -86,9 +86,9 @@ public:
                 const Real ratio = rho * inverseRho0_;
                 if (gammaIsSeven_) {  // the usual gamma = 7 without pow()
                     const Real r2 = ratio * ratio;
-                    return stiffness_ * (r2 * r2 * r2 * ratio - 1.0);
+                    return stiffness_ * (r2 * r2 * r2 * ratio - Real(1));
                 }
-                return stiffness_ * (std::pow(ratio, gamma) - 1.0);
+                return stiffness_ * (std::pow(ratio, gamma) - Real(1));
             }
             case EquationOfStateModel::linear:
                 return c0Squared_ * (rho - rho0);
@@ -102,7 +102,7 @@ public:
     Real density(Real p) const {
         switch (model) {
             case EquationOfStateModel::tait:
-                return rho0 * std::pow(1.0 + p / stiffness_, 1.0 / gamma);
+                return rho0 * std::pow(Real(1) + p / stiffness_, Real(1) / gamma);
             case EquationOfStateModel::linear:
                 return rho0 + p / c0Squared_;
             case EquationOfStateModel::idealGas:
@@ -120,7 +120,7 @@ public:
 
     // p(rho0): 0 for tait and linear, rho0 c0^2 for idealGas.
     Real backgroundPressure() const {
-        return model == EquationOfStateModel::idealGas ? rho0 * c0Squared_ : 0.0;
+        return model == EquationOfStateModel::idealGas ? rho0 * c0Squared_ : Real(0);
     }
     Real soundSpeed() const { return c0; }
 

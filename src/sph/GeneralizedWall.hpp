@@ -105,7 +105,7 @@ Eigen::Matrix<Real, Dim, 1> viscousWallVelocity(const Eigen::Matrix<Real, Dim, 1
                                                    const Eigen::Matrix<Real, Dim, 1>& towardsFluid,
                                                    const WallSlipCondition& condition) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
-    const Vector noSlip = 2.0 * prescribed - extrapolated;  // Adami 2012, eq. 22
+    const Vector noSlip = Real(2) * prescribed - extrapolated;  // Adami 2012, eq. 22
     if (condition.slip == WallSlip::noSlip) return noSlip;
     const Real distance = towardsFluid.norm();
     if (!(distance > 0)) return noSlip;
@@ -113,9 +113,9 @@ Eigen::Matrix<Real, Dim, 1> viscousWallVelocity(const Eigen::Matrix<Real, Dim, 1
     const Vector normalPart = noSlip.dot(normal) * normal;
     const Vector tangential = extrapolated - extrapolated.dot(normal) * normal;
     if (condition.slip == WallSlip::freeSlip) return normalPart + tangential;
-    const Real d = 0.5 * distance, b = condition.slipLength;
+    const Real d = Real(0.5) * distance, b = condition.slipLength;
     const Vector prescribedTangential = prescribed - prescribed.dot(normal) * normal;
-    return normalPart + (2.0 * d * prescribedTangential + (b - d) * tangential) / (d + b);
+    return normalPart + (Real(2) * d * prescribedTangential + (b - d) * tangential) / (d + b);
 }
 
 // Pressure and density of every wall particle from the current fluid pressure (which must
@@ -177,7 +177,7 @@ void extrapolateWallPressure(ParticleSet<Dim>& particles, const NeighbourList& n
                 const Vector towardsFluid = -sumRW / sumW;
                 const Vector prescribed = wallVelocity.groupAngularVelocity
                                               ? rigidVelocityAt<Dim>(velocity[w], wallVelocity.groupAngularVelocity[g],
-                                                                     Vector(0.5 * towardsFluid))
+                                                                     Vector(Real(0.5) * towardsFluid))
                                               : velocity[w];
                 wallVelocity.viscousVelocity[w] =
                     viscousWallVelocity<Dim>(prescribed, sumVelocityW / sumW, towardsFluid, wallVelocity.conditions[g]);

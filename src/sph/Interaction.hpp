@@ -37,7 +37,7 @@ template <int Dim>
 Eigen::Matrix<Real, Dim, 1> correctedGradient(const Eigen::Matrix<Real, Dim, Dim>* correction,
                                                 const std::uint8_t* isFluid, std::size_t i, std::uint32_t j,
                                                 const Eigen::Matrix<Real, Dim, 1>& gradW) {
-    if (isFluid[i] && isFluid[j]) return 0.5 * ((correction[i] + correction[j]) * gradW);
+    if (isFluid[i] && isFluid[j]) return Real(0.5) * ((correction[i] + correction[j]) * gradW);
     return (isFluid[i] ? correction[i] : correction[j]) * gradW;
 }
 
@@ -157,7 +157,7 @@ void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
     };
     const auto integrated = [&](std::size_t i) { return Walls == WallDensity::continuity || isFluid[i] != 0; };
     sumOverPairs(neighbours, particles.size(), Real(0), integrated, pair, [&](std::size_t i, Real rate) {
-        densityRate[i] = integrated(i) ? rate : 0.0;
+        densityRate[i] = integrated(i) ? rate : Real(0);
         return Real(0);
     });
 }
@@ -180,7 +180,7 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
                            const Eigen::Matrix<Real, Dim, Dim>* correction = nullptr) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     [[maybe_unused]] const Real nu = parameters.nu;
-    [[maybe_unused]] const Real eta2 = 0.01 * parameters.h * parameters.h;
+    [[maybe_unused]] const Real eta2 = Real(0.01) * parameters.h * parameters.h;
     [[maybe_unused]] const Real laminarEta2 = parameters.laminarEta2;
     [[maybe_unused]] const Real viscosityFactor = parameters.artificialAlpha * parameters.c0 * parameters.h;
 
@@ -210,7 +210,7 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
         ParticleTerms values{};
         values.pressureTerm = pressure[i] / (rho * rho);
         values.wallPressureTerm = std::max(Real(0), pressure[i]) / (rho * rho);
-        if constexpr (LaminarViscosity) values.inverseDensity = 1.0 / rho;
+        if constexpr (LaminarViscosity) values.inverseDensity = Real(1) / rho;
         return values;
     });
 
@@ -239,9 +239,9 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
         if constexpr (ArtificialViscosity) {
             // One division: mu_ij / rho_ij = h u.r / ((r^2 + 0.01 h^2) (rho_i + rho_j) / 2).
             const Real uDotR = (velocity[i] - velocity[j]).dot(rij);
-            if (uDotR < 0.0)
+            if (uDotR < Real(0))
                 factor -= viscosityFactor * uDotR /
-                          ((rij.squaredNorm() + eta2) * (0.5 * (density[i] + density[j])));
+                          ((rij.squaredNorm() + eta2) * (Real(0.5) * (density[i] + density[j])));
         }
         if constexpr (Corrected) {
             sums.toI -= (mass[j] * factor) * gradW;
@@ -300,7 +300,7 @@ WallCrossings fluidInsideWalls(const ParticleSet<Dim>& particles, const Neighbou
                                Real spacing) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = neighbours.size();
-    const Real halfSpacing = 0.5 * spacing;
+    const Real halfSpacing = Real(0.5) * spacing;
     const std::uint8_t* isFluid = particles.isFluid.data();
     std::vector<std::uint8_t> inside(n, 0);
     // Counts per particle of the wall cells it is in (a Real: the sums' type).

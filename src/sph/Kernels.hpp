@@ -31,20 +31,20 @@ struct CubicSpline {
 
     Real value(Real r) const {
         const Real q = r * inverseH;
-        if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-        if (q < 2.0) {
-            const Real t = 2.0 - q;
-            return 0.25 * sigma * t * t * t;
+        if (q < Real(1)) return sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+        if (q < Real(2)) {
+            const Real t = Real(2) - q;
+            return Real(0.25) * sigma * t * t * t;
         }
         return Real(0);
     }
     // dW/dr
     Real derivative(Real r) const {
         const Real q = r * inverseH;
-        if (q < 1.0) return sigma * inverseH * (-3.0 * q + 2.25 * q * q);
-        if (q < 2.0) {
-            const Real t = 2.0 - q;
-            return -0.75 * sigma * inverseH * t * t;
+        if (q < Real(1)) return sigma * inverseH * (Real(-3) * q + Real(2.25) * q * q);
+        if (q < Real(2)) {
+            const Real t = Real(2) - q;
+            return Real(-0.75) * sigma * inverseH * t * t;
         }
         return Real(0);
     }
@@ -68,17 +68,17 @@ struct WendlandC2 {
 
     Real value(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 2.0) return Real(0);
-        const Real t = 1.0 - 0.5 * q;
+        if (q >= Real(2)) return Real(0);
+        const Real t = Real(1) - Real(0.5) * q;
         const Real t2 = t * t;
-        return alpha * t2 * t2 * (2.0 * q + 1.0);
+        return alpha * t2 * t2 * (Real(2) * q + Real(1));
     }
     // dW/dr = alpha / h * (-5 q) (1 - q/2)^3
     Real derivative(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 2.0) return Real(0);
-        const Real t = 1.0 - 0.5 * q;
-        return -5.0 * alpha * inverseH * q * t * t * t;
+        if (q >= Real(2)) return Real(0);
+        const Real t = Real(1) - Real(0.5) * q;
+        return Real(-5) * alpha * inverseH * q * t * t * t;
     }
     Real support() const { return supportFactor * h; }
 
@@ -105,20 +105,20 @@ struct QuinticSpline {
 
     Real value(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 3.0) return Real(0);
-        Real w = pow5(3.0 - q);
-        if (q < 2.0) w -= 6.0 * pow5(2.0 - q);
-        if (q < 1.0) w += 15.0 * pow5(1.0 - q);
+        if (q >= Real(3)) return Real(0);
+        Real w = pow5(Real(3) - q);
+        if (q < Real(2)) w -= Real(6) * pow5(Real(2) - q);
+        if (q < Real(1)) w += Real(15) * pow5(Real(1) - q);
         return sigma * w;
     }
     // dW/dr = -5 sigma / h [(3-q)^4 - 6 (2-q)^4 + 15 (1-q)^4], the same pieces.
     Real derivative(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 3.0) return Real(0);
-        Real d = pow4(3.0 - q);
-        if (q < 2.0) d -= 6.0 * pow4(2.0 - q);
-        if (q < 1.0) d += 15.0 * pow4(1.0 - q);
-        return -5.0 * sigma * inverseH * d;
+        if (q >= Real(3)) return Real(0);
+        Real d = pow4(Real(3) - q);
+        if (q < Real(2)) d -= Real(6) * pow4(Real(2) - q);
+        if (q < Real(1)) d += Real(15) * pow4(Real(1) - q);
+        return Real(-5) * sigma * inverseH * d;
     }
     Real support() const { return supportFactor * h; }
 
@@ -151,18 +151,18 @@ struct WendlandC4 {
 
     Real value(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 2.0) return Real(0);
-        const Real t = 1.0 - 0.5 * q;
+        if (q >= Real(2)) return Real(0);
+        const Real t = Real(1) - Real(0.5) * q;
         const Real t3 = t * t * t;
-        return alpha * t3 * t3 * ((35.0 / 12.0 * q + 3.0) * q + 1.0);
+        return alpha * t3 * t3 * ((Real(35.0 / 12.0) * q + Real(3)) * q + Real(1));
     }
     // dW/dr = alpha / h * (-7/3) q (5q + 2) (1 - q/2)^5 (differentiating the product above).
     Real derivative(Real r) const {
         const Real q = r * inverseH;
-        if (q >= 2.0) return Real(0);
-        const Real t = 1.0 - 0.5 * q;
+        if (q >= Real(2)) return Real(0);
+        const Real t = Real(1) - Real(0.5) * q;
         const Real t2 = t * t;
-        return -7.0 / 3.0 * alpha * inverseH * q * (5.0 * q + 2.0) * t2 * t2 * t;
+        return Real(-7.0 / 3.0) * alpha * inverseH * q * (Real(5) * q + Real(2)) * t2 * t2 * t;
     }
     Real support() const { return supportFactor * h; }
 

@@ -107,7 +107,7 @@ void particleShifts(const ParticleSet<Dim>& particles, const NeighbourList& neig
     const auto shiftWeight = [&](const Vector& rij, Real F) {
         const Real ratio = kernel.value(rij.norm()) * inverseReference;
         const Real ratio2 = ratio * ratio;
-        return (1.0 + R * ratio2 * ratio2) * F;
+        return (Real(1) + R * ratio2 * ratio2) * F;
     };
     if (surface == nullptr) {
         // The pair's terms, [1 + R (W/W(dx))^4] F V_j r_ij for i and the same with V_i and r_ji for j.

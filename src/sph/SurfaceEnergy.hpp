@@ -107,7 +107,7 @@ struct SurfaceEnergyTension {
                                   normal[l].dot(particles.position[i] - particles.position[l]);
             }
             volumeDerivative[i] =
-                2.0 * sigma * (areaDensity(gradient[i]) - divergence) / (density[i] * density[i]);
+                Real(2) * sigma * (areaDensity(gradient[i]) - divergence) / (density[i] * density[i]);
         }
     }
 
@@ -121,9 +121,9 @@ struct SurfaceEnergyTension {
     // F' (r) = (W''(r) - F(r)) / r, W'' by a central difference of the kernel's derivative
     // (step 1e-5 h: relative error about 1e-10, and the same value for i, j and j, i).
     Real weightDerivative(Real r, Real F) const {
-        const Real step = 1e-5 * kernel.h;
+        const Real step = Real(1e-5) * kernel.h;
         const Real second =
-            (kernel.derivative(r + step) - kernel.derivative(r - step)) / (2.0 * step);
+            (kernel.derivative(r + step) - kernel.derivative(r - step)) / (Real(2) * step);
         return (second - F) / r;
     }
 
@@ -138,7 +138,7 @@ struct SurfaceEnergyTension {
             if (!p.isFluid[j]) continue;
             const Vector rij = xi - p.position[j];
             const Real r = rij.norm();
-            if (!(r > 0.0)) continue;
+            if (!(r > Real(0))) continue;
             const Real F = list.weight[k];
             const Vector difference = normal[i] - normal[j];
             const Vector hessianTimes =
@@ -146,7 +146,7 @@ struct SurfaceEnergyTension {
             sum += volume[j] * hessianTimes;
             volumeTerm += (p.mass[j] * F * (volumeDerivative[i] + volumeDerivative[j])) * rij;
         }
-        return (-2.0 * sigma * volume[i]) * sum + p.mass[i] * volumeTerm;
+        return (Real(-2) * sigma * volume[i]) * sum + p.mass[i] * volumeTerm;
     }
 
     Real sigma;

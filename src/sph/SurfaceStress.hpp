@@ -50,13 +50,13 @@ struct SurfaceStressTension {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const Real length = gradient[i].norm();
-            if (!particles.isFluid[i] || !(length > 0.0)) {
+            if (!particles.isFluid[i] || !(length > Real(0))) {
                 weightedStress[i].setZero();
                 continue;
             }
             const Real volume = particles.mass[i] / particles.density[i];
             weightedStress[i] =
-                (2.0 * sigma * volume * volume) * (Matrix(Matrix::Identity() * length) -
+                (Real(2) * sigma * volume * volume) * (Matrix(Matrix::Identity() * length) -
                                                    gradient[i] * gradient[i].transpose() / length);
         }
     }

@@ -53,10 +53,10 @@ struct AkinciCohesionKernel {
           offset(std::pow(support, 6) / 64.0) {}
 
     Real value(Real r) const {
-        if (!(r > 0.0) || r > supportRadius) return Real(0);
+        if (!(r > Real(0)) || r > supportRadius) return Real(0);
         const Real t = supportRadius - r;
         const Real product = t * t * t * r * r * r;
-        return 2.0 * r > supportRadius ? constant * product : constant * (2.0 * product - offset);
+        return Real(2) * r > supportRadius ? constant * product : constant * (Real(2) * product - offset);
     }
 
     // The continuum relation of the cohesion term for a flat surface, sigma = factor gamma
@@ -78,8 +78,10 @@ struct AkinciAdhesionKernel {
           constant(Dim == 3 ? 0.007 / std::pow(support, 3.25) : (13.0 / 1200.0) / std::pow(support, 2.25)) {}
 
     Real value(Real r) const {
-        if (2.0 * r <= supportRadius || r > supportRadius) return Real(0);
-        return constant * std::pow(std::max(Real(0), Real(-4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius)), 0.25);
+        if (Real(2) * r <= supportRadius || r > supportRadius) return Real(0);
+        // The bracket in double whatever Real is: a difference of terms of size h_c, of which
+        // float would keep 1e-7 h_c (benchmarks/results/singlePrecision.md).
+        return constant * std::pow(std::max(Real(0), Real(-4.0 * r * r / supportRadius + 6.0 * r - 2.0 * supportRadius)), Real(0.25));
     }
 
     Real supportRadius, constant;
@@ -170,11 +172,11 @@ struct AkinciSurfaceTension {
     // sign with n_i - n_j and the cohesion with r_ij; each side keeps its own mass.
     PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
         const Real r = rij.norm();
-        const Real K = 2.0 * rho0 / (p.density[i] + p.density[j]);
+        const Real K = Real(2) * rho0 / (p.density[i] + p.density[j]);
         const Vector difference = normal[i] - normal[j];
         Vector toI = -gamma * p.mass[i] * difference;
         Vector toJ = gamma * p.mass[j] * difference;
-        if (r > 0.0) {
+        if (r > Real(0)) {
             const Real cohesionOverR = cohesion.value(r) / r;
             toI -= (gamma * p.mass[i] * p.mass[j] * cohesionOverR) * rij;
             toJ += (gamma * p.mass[j] * p.mass[i] * cohesionOverR) * rij;
@@ -283,14 +285,14 @@ struct ContinuumSurfaceForce {
                      pair, [&](std::size_t i, const Eigen::Vector2d& sums) {
                          const Real divergence = sums[0], normalisation = sums[1];
                          curvature[i] =
-                             hasNormal[i] && normalisation > 0.0 ? -(Dim - 1) * divergence / normalisation : 0.0;
+                             hasNormal[i] && normalisation > Real(0) ? -(Dim - 1) * divergence / normalisation : Real(0);
                          return Real(0);
                      });
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours&) const {
         if (!hasNormal[i]) return Vector::Zero();
-        return (2.0 * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
+        return (Real(2) * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
     }
 
     Real sigma, minimumGradient;

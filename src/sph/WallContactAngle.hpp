@@ -63,7 +63,7 @@ bool contactAngleNormal(const Eigen::Matrix<Real, Dim, 1>& wallNormal,
                         Eigen::Matrix<Real, Dim, 1>& result) {
     const Eigen::Matrix<Real, Dim, 1> tangential = own - own.dot(wallNormal) * wallNormal;
     const Real length = tangential.norm();
-    if (!(length > 1e-9)) return false;
+    if (!(length > Real(1e-9))) return false;
     result = std::cos(thetaRadians) * wallNormal + std::sin(thetaRadians) * (tangential / length);
     return true;
 }
@@ -106,7 +106,7 @@ struct WallContactAngle {
                            (xi - particles.position[j]);
             }
             const Real wallLength = wallSum.norm();
-            if (!(wallLength > 0.0)) continue;
+            if (!(wallLength > Real(0))) continue;
             const Vector wallNormal = wallSum / wallLength;  // into the wall
             for (std::uint32_t k = 0; k < list.count; ++k) {
                 const std::uint32_t j = list.index[k];
@@ -129,10 +129,10 @@ struct WallContactAngle {
             const Real f = std::clamp((distance - dx) / h, Real(0), Real(1));
             const Real theta = thetaOfGroup[static_cast<std::size_t>(particles.group[nearest])];
             Vector angleNormal;
-            if (f < 1.0 && contactAngleNormal<Dim>(wallNormal, own, theta, angleNormal)) {
-                const Vector blended = f * own + (1.0 - f) * angleNormal;
+            if (f < Real(1) && contactAngleNormal<Dim>(wallNormal, own, theta, angleNormal)) {
+                const Vector blended = f * own + (Real(1) - f) * angleNormal;
                 const Real length = blended.norm();
-                if (length > 1e-12) unitNormal[i] = blended / length;
+                if (length > Real(1e-12)) unitNormal[i] = blended / length;
             }
         }
     }
