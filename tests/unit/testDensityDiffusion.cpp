@@ -17,6 +17,7 @@
 #include "sph/SphSettings.hpp"
 
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,14 @@ constexpr double rho0 = 1000;
 constexpr double g = 9.81;
 constexpr double depth = 1.0;  // H: the free surface at y = H
 constexpr double delta = 0.1;
+// Round-off floors (support/RoundOff.hpp). A density of 1000 kg/m^3 carries float's spacing
+// 6e-5 kg/m^3, which the diffusion term's differences rho_j - rho_i (0.5 to a few kg/m^3
+// between neighbours here) see as a relative error of up to 1e-4 a pair: the rates that
+// vanish in exact arithmetic are that round-off of molteniColagrossi's or of a pair's term,
+// summed over the ~30 pairs (measured in float: 1e-6 and 1.3e-4 of them). In the double
+// build each floor is its literal.
+constexpr double vanishingRateRoundOff = test::roundOffFloor(1e-12, 64);
+constexpr double pairTermRoundOff = test::roundOffFloor(1e-10, 4096);
 
 struct Scene : test::ParticleScene2D {
     Scene() : ParticleScene2D(dx, rho0) {}
@@ -60,7 +69,7 @@ struct Scene : test::ParticleScene2D {
     double largestFluidRate(const std::vector<Real>& rates) const {
         double largest = 0;
         for (std::size_t i = 0; i < rates.size(); ++i)
-            if (particles.isFluid[i]) largest = std::max(largest, std::abs(rates[i]));
+            if (particles.isFluid[i]) largest = std::max(largest, double(std::abs(rates[i])));
         return largest;
     }
 };
@@ -101,8 +110,10 @@ TEST(DensityDiffusion, FourtakasVanishesAtHydrostaticRestAndMolteniColagrossiDoe
         double tolerance;  // of max |fourtakas| / max |molteniColagrossi|
     };
     for (const Case c :
-         {Case{EquationOfStateModel::linear, 1e-12}, Case{EquationOfStateModel::idealGas, 1e-12},
-          Case{EquationOfStateModel::tait, 2e-4}}) {
+         {Case{EquationOfStateModel::linear, vanishingRateRoundOff},
+          Case{EquationOfStateModel::idealGas, vanishingRateRoundOff},
+          // The rule's 2e-4, and in float the densities' round-off on top of it.
+          Case{EquationOfStateModel::tait, 2e-4 + (test::realIsFloat ? 1024 * test::realEpsilon : 0.0)}}) {
         const EquationOfState eos(c.model, rho0, c0, 7);
         Scene scene = hydrostaticTank(eos);
         const double molteni = scene.largestFluidRate(
@@ -145,22 +156,22 @@ TEST(DensityDiffusion, AntuonoVanishesForALinearDensityField) {
 
     // The renormalised gradient itself: exact wherever L is used (everywhere here, corners too).
     for (std::size_t i = 0; i < scene.particles.size(); ++i)
-        EXPECT_NEAR((scene.gradient[i] - rho0 * a).norm(), 0.0, 1e-9 * rho0 * a.norm())
+        EXPECT_NEAR((scene.gradient[i] - rho0 * a).norm(), 0.0, test::roundOffFloor(1e-9, 512) * rho0 * a.norm())
             << "particle " << i;
 
     const double margin = scene.kernel.support();
     double interiorMolteni = 0, largestAntuono = 0;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector x = scene.particles.position[i];
-        largestAntuono = std::max(largestAntuono, std::abs(antuono[i]));
+        largestAntuono = std::max(largestAntuono, double(std::abs(antuono[i])));
         if ((x.array() > margin).all() && (x.array() < 30 * dx - margin).all())
-            interiorMolteni = std::max(interiorMolteni, std::abs(molteni[i]));
+            interiorMolteni = std::max(interiorMolteni, double(std::abs(molteni[i])));
     }
     // A single pair's term is delta h c0 |F| 2 |rho_j - rho_i| V_j ~ delta c0 rho0 |a| (order 1
     // here).
     const double pairScale = delta * eos.c0 * rho0 * a.norm();
     EXPECT_GT(interiorMolteni, 1e-3 * pairScale);
-    EXPECT_LE(largestAntuono, 1e-10 * pairScale)
+    EXPECT_LE(largestAntuono, pairTermRoundOff * pairScale)
         << "molteniColagrossi in the interior: " << interiorMolteni;
 }
 
@@ -173,7 +184,7 @@ TEST(DensityDiffusion, AntuonoWithGeneralizedWallsVanishesForTheLinearHydrostati
         scene.rates<Model::molteniColagrossi, WallDensity::extrapolated>(eos, Vector(0, -g)));
     const double antuono = scene.largestFluidRate(
         scene.rates<Model::antuono, WallDensity::extrapolated>(eos, Vector(0, -g)));
-    EXPECT_LE(antuono, 1e-12 * molteni) << "molteniColagrossi: " << molteni;
+    EXPECT_LE(antuono, vanishingRateRoundOff * molteni) << "molteniColagrossi: " << molteni;
 }
 
 TEST(DensityDiffusion, EveryModelDiffusesABump) {

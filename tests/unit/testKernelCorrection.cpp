@@ -9,6 +9,7 @@
 #include "sph/KernelCorrection.hpp"
 
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +23,14 @@ namespace {
 
 constexpr double dx = 0.1;
 constexpr double rho0 = 1000;
-using Matrix = Eigen::Matrix2d;
-using Vector = Eigen::Vector2d;
+// Round-off floors (support/RoundOff.hpp): a few ulps of an entry or of a sum's largest
+// term; and for the exact-in-the-bulk sums, whose ~30 terms are each of the size of the
+// field (p ~ 5000 Pa) while the result is that of its differences over a spacing (G dx
+// ~ 100 Pa), the 50-fold cancellation times the terms: 1024 ulps.
+constexpr double entryRoundOff = test::roundOffFloor(1e-12, 4);
+constexpr double exactSumRoundOff = test::roundOffFloor(1e-10, 1024);
+using Matrix = Eigen::Matrix<Real, 2, 2>;
+using Vector = RealVector<2>;
 
 // A block of (2 n + 1)^2 fluid particles centred on the origin; jitter: each coordinate moved
 // by up to jitter dx (a disordered lattice, as a flow leaves it).
@@ -88,8 +95,8 @@ TEST(KernelCorrection, TheLatticeMomentIsShortAndTheCorrectionItsInverse) {
         // L = M^-1 with M = m I, m = 0.974 (Wendland C2, 2D, h = 1.3 dx; testSolverWalls).
         const Matrix& L = correction[i];
         EXPECT_NEAR(1 / L(0, 0), 0.974, 0.001);
-        EXPECT_NEAR(L(0, 0), L(1, 1), 1e-12);
-        EXPECT_NEAR(L(0, 1), 0, 1e-12);
+        EXPECT_NEAR(L(0, 0), L(1, 1), entryRoundOff);
+        EXPECT_NEAR(L(0, 1), 0, entryRoundOff);
     }
     EXPECT_GT(bulk, 25);
 }
@@ -103,7 +110,7 @@ TEST(KernelCorrection, TheCorrectedPressureForceOfALinearFieldIsExactInTheBulk) 
         const Vector exact = -pressureGradient / rho0;  // du/dt = -grad p / rho
         // The plain force is 2.6% short; the corrected one exact to round-off.
         EXPECT_NEAR(largestBulkError(scene, plain, exact), 0.026, 0.002);
-        EXPECT_LT(largestBulkError(scene, corrected, exact), 1e-10);
+        EXPECT_LT(largestBulkError(scene, corrected, exact), exactSumRoundOff);
     }
 }
 
@@ -148,12 +155,12 @@ TEST(KernelCorrection, PairForcesStayAntisymmetric) {
             total += scene.particles.mass[i] * corrected[i];
             scale += scene.particles.mass[i] * corrected[i].norm();
         }
-        EXPECT_LT(total.norm(), 1e-12 * scale);
+        EXPECT_LT(total.norm(), entryRoundOff * scale);
         EXPECT_GT(scale, 0);
     }
 }
 
-std::vector<double> densityRatesOf(test::ParticleScene2D& scene, bool corrected) {
+std::vector<Real> densityRatesOf(test::ParticleScene2D& scene, bool corrected) {
     InteractionParameters parameters;
     parameters.h = scene.kernel.h;
     std::vector<Matrix> correction;
@@ -175,11 +182,11 @@ TEST(KernelCorrection, TheCorrectedContinuityRateOfALinearVelocityIsExactInTheBu
         test::ParticleScene2D scene = block(10, 0, storage);
         for (std::size_t i = 0; i < scene.particles.size(); ++i)
             scene.particles.velocity[i] = velocityGradient * scene.particles.position[i];
-        const std::vector<double> plain = densityRatesOf(scene, false);
-        const std::vector<double> corrected = densityRatesOf(scene, true);
-        const double exact = -rho0 * velocityGradient.trace();
+        const std::vector<Real> plain = densityRatesOf(scene, false);
+        const std::vector<Real> corrected = densityRatesOf(scene, true);
+        const Real exact = Real(-rho0) * velocityGradient.trace();
         EXPECT_NEAR(largestBulkError(scene, plain, exact), 0.026, 0.002);
-        EXPECT_LT(largestBulkError(scene, corrected, exact), 1e-10);
+        EXPECT_LT(largestBulkError(scene, corrected, exact), exactSumRoundOff);
     }
 }
 
@@ -198,7 +205,7 @@ TEST(KernelCorrection, ThePressureWorkBalancesTheCompressionWork) {
     }
     const auto balance = [&](bool correctedContinuity) {
         const std::vector<Vector> a = accelerationsOf(scene, true);
-        const std::vector<double> rate = densityRatesOf(scene, correctedContinuity);
+        const std::vector<Real> rate = densityRatesOf(scene, correctedContinuity);
         double kinetic = 0, internal = 0, scale = 0;
         for (std::size_t i = 0; i < scene.particles.size(); ++i) {
             const double m = scene.particles.mass[i], rho = scene.particles.density[i];
@@ -208,7 +215,7 @@ TEST(KernelCorrection, ThePressureWorkBalancesTheCompressionWork) {
         }
         return std::abs(kinetic + internal) / scale;
     };
-    EXPECT_LT(balance(true), 1e-12);
+    EXPECT_LT(balance(true), entryRoundOff);
     EXPECT_GT(balance(false), 1e-4) << "the test would not see a continuity equation left uncorrected";
 }
 

@@ -4,6 +4,7 @@
 // and decreasing inside the support, and on a square lattice of spacing dx with h = 1.3 dx
 // the discrete sums sum_j V_j W_ij and sum_j V_j grad W_ij are close to 1 and 0.
 #include "sph/Kernels.hpp"
+#include "support/RoundOff.hpp"
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -49,9 +50,12 @@ void checkDerivative(const Kernel& kernel) {
     for (double q : {0.1, 0.5, 0.9, 1.1, 1.5, 1.9, 2.1, 2.5, 2.9}) {
         if (q >= Kernel::supportFactor) continue;
         const double r = q * kernel.h;
-        const double step = 1e-6 * kernel.h;
+        // The step: 1e-6 h in double; in float, whose spacing at r = h is 1.2e-7 h, eps^(1/3) h,
+        // the step that balances the difference's truncation and its round-off (W's ulps over
+        // the step), both then 1e-5..1e-4 of the slope.
+        const double step = (test::realIsFloat ? std::cbrt(test::realEpsilon) : 1e-6) * kernel.h;
         const double difference = (kernel.value(r + step) - kernel.value(r - step)) / (2 * step);
-        EXPECT_NEAR(kernel.derivative(r), difference, 1e-6 * std::abs(difference) + 1e-9)
+        EXPECT_NEAR(kernel.derivative(r), difference, test::roundOffFloor(1e-6, 2048) * std::abs(difference) + 1e-9)
             << Kernel::name << " at q = " << q;
     }
 }
@@ -156,15 +160,18 @@ void checkLattice(double sumTolerance) {
 
 }  // namespace
 
+// The quadrature's sum of W: 1e-8 in double, a few of float's ulps of 1 (the sum's round-off).
+constexpr double normalisationTolerance = test::roundOffFloor(1e-8, 4);
+
 TEST(Kernels, AllAreNormalisedIn2DAnd3D) {
-    EXPECT_NEAR((integral<CubicSpline<2>, 2>(CubicSpline<2>(0.013))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<CubicSpline<3>, 3>(CubicSpline<3>(0.7))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<QuinticSpline<2>, 2>(QuinticSpline<2>(0.013))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<QuinticSpline<3>, 3>(QuinticSpline<3>(0.7))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<WendlandC2<2>, 2>(WendlandC2<2>(0.013))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<WendlandC2<3>, 3>(WendlandC2<3>(0.7))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<WendlandC4<2>, 2>(WendlandC4<2>(0.013))), 1.0, 1e-8);
-    EXPECT_NEAR((integral<WendlandC4<3>, 3>(WendlandC4<3>(0.7))), 1.0, 1e-8);
+    EXPECT_NEAR((integral<CubicSpline<2>, 2>(CubicSpline<2>(0.013))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<CubicSpline<3>, 3>(CubicSpline<3>(0.7))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<QuinticSpline<2>, 2>(QuinticSpline<2>(0.013))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<QuinticSpline<3>, 3>(QuinticSpline<3>(0.7))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<WendlandC2<2>, 2>(WendlandC2<2>(0.013))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<WendlandC2<3>, 3>(WendlandC2<3>(0.7))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<WendlandC4<2>, 2>(WendlandC4<2>(0.013))), 1.0, normalisationTolerance);
+    EXPECT_NEAR((integral<WendlandC4<3>, 3>(WendlandC4<3>(0.7))), 1.0, normalisationTolerance);
 }
 
 TEST(Kernels, DerivativeSupportContinuityAndShape) {

@@ -6,6 +6,7 @@
 #include "sph/Interaction.hpp"
 
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -76,8 +77,9 @@ TEST(WallVelocity, NoSlipFreeSlipAndNavierSlipOfALinearProfile) {
         const RealVector<2> uw = velocity(WallSlip::navierSlip, b);
         const double u0 = 0.5 * (uw.x() + extrapolated.x());
         const double slope = (extrapolated.x() - uw.x()) / (2 * d);
-        EXPECT_NEAR(u0 - prescribed.x(), b * slope, 1e-12) << "b = " << b;
-        EXPECT_NEAR(uw.y(), -0.5, 1e-12) << "the normal component is noSlip's";
+        // Round-off of velocities of order 1: 8 ulps in float, the literal in double.
+        EXPECT_NEAR(u0 - prescribed.x(), b * slope, test::roundOffFloor(1e-12, 8)) << "b = " << b;
+        EXPECT_NEAR(uw.y(), -0.5, test::roundOffFloor(1e-12, 8)) << "the normal component is noSlip's";
     }
     EXPECT_TRUE(velocity(WallSlip::navierSlip, 0).isApprox(velocity(WallSlip::noSlip, 0)));
     EXPECT_NEAR(velocity(WallSlip::navierSlip, 1e12).x(), 3.0, 1e-9) << "b -> infinity is freeSlip";
@@ -139,7 +141,7 @@ TEST(BoundaryProperties, UnknownGroupIsAnErrorNamingTheWallGroups) {
     EXPECT_EQ(properties.motions[2].velocityAt(3.0), Eigen::Vector3d(2, 0, 0));
     EXPECT_EQ(properties.motions[2].displacement(1.0, 1.5), Eigen::Vector3d(1, 0, 0));
     EXPECT_EQ(properties.conditions[1].slip, WallSlip::navierSlip);
-    EXPECT_EQ(properties.conditions[1].slipLength, 1e-4);
+    EXPECT_EQ(properties.conditions[1].slipLength, Real(1e-4));  // the dictionary's value as particle data
     EXPECT_TRUE(properties.anyMotion());
 
     const Dictionary bad = Dictionary::parse("lid { motion { type constantVelocity; U (1 0 0); } }",
@@ -204,16 +206,16 @@ TEST(BoundaryProperties, RotationTurnsRigidlyWithOmegaCrossR) {
 // The no-slip velocity of a rotating wall is taken at the wall face (GeneralizedWall.hpp):
 // the rigid velocity u + Omega x offset, here a rotor turning at 2 rad/s about z.
 TEST(WallVelocity, RigidVelocityAtTheFaceOfARotatingWall) {
-    const Eigen::Vector3d omega(0, 0, 2);
+    const RealVector<3> omega(0, 0, 2);
     // A wall particle at (0.9, 0) of a rotor about the origin moves at (0, 1.8); the point
     // 0.05 further out, (0.95, 0), at (0, 1.9); one 0.05 along y, (0.9, 0.05), at (-0.1, 1.8).
     const RealVector<2> u(0, 1.8);
     EXPECT_NEAR((rigidVelocityAt<2>(u, omega, RealVector<2>(0.05, 0)) - RealVector<2>(0, 1.9)).norm(), 0.0, 1e-15);
     EXPECT_NEAR((rigidVelocityAt<2>(u, omega, RealVector<2>(0, 0.05)) - RealVector<2>(-0.1, 1.8)).norm(), 0.0, 1e-15);
-    EXPECT_EQ(rigidVelocityAt<2>(u, Eigen::Vector3d::Zero(), RealVector<2>(0.05, 0)), u) << "a translating wall";
+    EXPECT_EQ(rigidVelocityAt<2>(u, RealVector<3>::Zero(), RealVector<2>(0.05, 0)), u) << "a translating wall";
     // 3D, Omega along x: the point 0.1 along y moves at 0.1 * 3 along z.
-    const Eigen::Vector3d v = rigidVelocityAt<3>(Eigen::Vector3d::Zero(), Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0, 0.1, 0));
-    EXPECT_NEAR((v - Eigen::Vector3d(0, 0, 0.3)).norm(), 0.0, 1e-15);
+    const RealVector<3> v = rigidVelocityAt<3>(RealVector<3>::Zero(), RealVector<3>(3, 0, 0), RealVector<3>(0, 0.1, 0));
+    EXPECT_NEAR((v - RealVector<3>(0, 0, 0.3)).norm(), 0.0, 1e-15);
 }
 
 TEST(BoundaryProperties, RotationInputErrorsNameTheKeyword) {

@@ -21,13 +21,13 @@ namespace fs = std::filesystem;
 TEST(ParticleIds, TheReorderPermutesTheIdsWithThePositions) {
     ParticleSet<2> particles;
     particles.resize(4);
-    for (std::size_t i = 0; i < 4; ++i) particles.position[i] = Eigen::Vector2d(double(i), 0);
+    for (std::size_t i = 0; i < 4; ++i) particles.position[i] = RealVector<2>(Real(i), 0);
     EXPECT_EQ(particles.id, (std::vector<std::int32_t>{0, 1, 2, 3})) << "resize numbers them";
     ScratchBuffer scratch;
     particles.reorder({2, 0, 3, 1}, scratch);
     EXPECT_EQ(particles.id, (std::vector<std::int32_t>{2, 0, 3, 1}));
     for (std::size_t i = 0; i < 4; ++i)
-        EXPECT_EQ(particles.position[i].x(), double(particles.id[i]));
+        EXPECT_EQ(particles.position[i].x(), Real(particles.id[i]));
 }
 
 void writeBlock(const test::TemporaryCase& block) {

@@ -5,6 +5,7 @@
 #include "sph/ParticleShifting.hpp"
 
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -16,6 +17,15 @@ namespace meniscus {
 namespace {
 
 constexpr double dx = 0.1;
+// Round-off floors (support/RoundOff.hpp; the literals in double): a shift that cancels by
+// symmetry, an eigenvalue of order 1, a few ulps; two shifts compared, relative to the
+// shift, 64 ulps (float measured: 8); the normal part left by the projection, relative to
+// the tangential shift that remains (smaller than the normal part removed), 1024 ulps
+// (float measured: 150).
+constexpr double cancelledRoundOff = test::roundOffFloor(1e-15, 4);
+constexpr double eigenvalueRoundOff = test::roundOffFloor(1e-12, 4);
+constexpr double shiftRoundOff = test::roundOffFloor(1e-12, 64);
+constexpr double projectionRoundOff = test::roundOffFloor(1e-12, 1024);
 
 test::ParticleScene2D lattice(const RealVector<2>& displacementOfRight) {
     test::ParticleScene2D scene(dx, 1000);
@@ -39,7 +49,7 @@ TEST(ParticleShifting, NothingMovesOnAUniformLattice) {
     test::ParticleScene2D scene = lattice(RealVector<2>::Zero());
     std::vector<RealVector<2>> shift;
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, shift);
-    EXPECT_LT(shift[centreOf(scene)].norm(), 1e-15 * dx);
+    EXPECT_LT(shift[centreOf(scene)].norm(), cancelledRoundOff * dx);
 }
 
 TEST(ParticleShifting, APushAwayFromACrowdedSide) {
@@ -49,7 +59,7 @@ TEST(ParticleShifting, APushAwayFromACrowdedSide) {
     particleShifts(scene.particles, scene.neighbours, scene.kernel, dx, 0.2, 0.1, shift);
     const RealVector<2> s = shift[centreOf(scene)];
     EXPECT_LT(s.x(), 0.0);
-    EXPECT_NEAR(s.y(), 0.0, 1e-15);
+    EXPECT_NEAR(s.y(), 0.0, cancelledRoundOff);
     EXPECT_LT(-s.x(), 0.05 * dx) << "a shift, not a jump";
     // Proportional to CFL Ma: twice the Mach number, twice the shift.
     std::vector<RealVector<2>> doubled;
@@ -61,12 +71,13 @@ TEST(ParticleShifting, SmallestEigenvalueOfARotatedMatrix) {
     const Eigen::Matrix3d rotation =
         (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
             .toRotationMatrix();
-    const Eigen::Matrix3d a = rotation * Eigen::Vector3d(1.1, 0.3, 0.8).asDiagonal() * rotation.transpose();
-    EXPECT_NEAR(smallestEigenvalue<3>(a), 0.3, 1e-12);
-    EXPECT_NEAR(smallestEigenvalue<3>(Eigen::Matrix3d::Identity().eval()), 1.0, 1e-15);
+    const Eigen::Matrix<Real, 3, 3> a =
+        (rotation * Eigen::Vector3d(1.1, 0.3, 0.8).asDiagonal() * rotation.transpose()).cast<Real>();
+    EXPECT_NEAR(smallestEigenvalue<3>(a), 0.3, eigenvalueRoundOff);
+    EXPECT_NEAR(smallestEigenvalue<3>(Eigen::Matrix<Real, 3, 3>::Identity().eval()), 1.0, 1e-15);
     const Eigen::Matrix2d r2 = Eigen::Rotation2Dd(0.4).toRotationMatrix();
-    const Eigen::Matrix2d b = r2 * RealVector<2>(0.5, 0.9).asDiagonal() * r2.transpose();
-    EXPECT_NEAR(smallestEigenvalue<2>(b), 0.5, 1e-12);
+    const Eigen::Matrix<Real, 2, 2> b = (r2 * Eigen::Vector2d(0.5, 0.9).asDiagonal() * r2.transpose()).cast<Real>();
+    EXPECT_NEAR(smallestEigenvalue<2>(b), 0.5, eigenvalueRoundOff);
 }
 
 // A block of fluid, 41 x 16 spacings, whose top row lies at y = 0, every particle moved by
@@ -104,7 +115,7 @@ TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
         if (depth < support - 0.5 * dx) {  // within the truncated support of the surface
             ++near;
             EXPECT_NE(surface.region[i], ShiftingRegion::interior) << "at depth " << depth / dx << " dx";
-            EXPECT_NEAR(treated[i].dot(surface.normal[i]), 0.0, 1e-12 * treated[i].norm() + 1e-300);
+            EXPECT_NEAR(treated[i].dot(surface.normal[i]), 0.0, projectionRoundOff * treated[i].norm() + 1e-300);
             plainNormal = std::max(plainNormal, double(std::abs(plain[i].y())));
             treatedNormal = std::max(treatedNormal, double(std::abs(treated[i].y())));
             largestTreated = std::max(largestTreated, double(treated[i].norm()));
@@ -114,7 +125,7 @@ TEST(ParticleShifting, NoNormalShiftAtAndNearAFlatFreeSurface) {
         if (depth > 2 * support + 0.5 * dx) {  // no surface particle within a support
             ++inner;
             EXPECT_EQ(surface.region[i], ShiftingRegion::interior) << "at depth " << depth / dx << " dx";
-            EXPECT_LE((treated[i] - plain[i]).norm(), 1e-12 * plain[i].norm()) << "the interior's shift is Sun's";
+            EXPECT_LE((treated[i] - plain[i]).norm(), shiftRoundOff * plain[i].norm()) << "the interior's shift is Sun's";
         }
     }
     EXPECT_GE(top, 15);

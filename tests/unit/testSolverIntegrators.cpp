@@ -23,6 +23,7 @@
 #include "fields/FieldIO.hpp"
 #include "particles/Domain.hpp"
 #include "sph/CaseState.hpp"
+#include "support/RoundOff.hpp"
 #include "support/SmallDamBreak.hpp"
 #include "support/TemporaryCase.hpp"
 
@@ -100,7 +101,15 @@ std::vector<double> observedOrders(const std::string& integrator, std::vector<do
     return {std::log2(errors[0] / errors[1]), std::log2(errors[1] / errors[2])};
 }
 
+// In the float build the positions (0.5 m) carry float's round-off, 6e-8 m a step, which
+// over the run's 500 to 2,000 steps is of the finest run's error (2e-7 m): the measured
+// order is that of the round-off (0.01-0.03, benchmarks/results/singlePrecision.md), and the
+// coarsest step is already at Courant 0.31: there are no larger steps to measure it at.
+constexpr const char* floatRoundOffDominates =
+    "float build: at these steps the position error is float's round-off, not the scheme's";
+
 TEST(SolverIntegrators, EulerIsFirstOrder) {
+    if (test::realIsFloat) GTEST_SKIP() << floatRoundOffDominates;
     for (double order : observedOrders("euler", {4e-4, 2e-4, 1e-4})) {
         EXPECT_GT(order, 0.8);
         EXPECT_LT(order, 1.4);
@@ -110,6 +119,7 @@ TEST(SolverIntegrators, EulerIsFirstOrder) {
 class SecondOrderIntegrator : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SecondOrderIntegrator, IsSecondOrder) {
+    if (test::realIsFloat) GTEST_SKIP() << floatRoundOffDominates;
     const std::vector<double> orders = observedOrders(GetParam(), {4e-4, 2e-4, 1e-4});
     ASSERT_EQ(orders.size(), 2u);
     // The finest pair is in the asymptotic range; the coarsest step (Courant 0.31) is not

@@ -19,7 +19,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 using EnergyModel = SurfaceEnergyTension<2, WendlandC2<2>>;
 constexpr double pi = std::numbers::pi;
 constexpr double sigma = 0.0728;
@@ -66,7 +66,7 @@ TEST(SurfaceEnergy, ForceIsMinusTheGradientOfTheEnergy) {
     const std::vector<Vector> F = forces(scene, model);
     const double step = 1e-6 * scene.spacing;
     double largest = 0;
-    for (const Vector& f : F) largest = std::max(largest, f.norm());
+    for (const Vector& f : F) largest = std::max(largest, double(f.norm()));
     // A surface particle, one half-way in and the centre's; both axes (central differences).
     for (const std::size_t i : {std::size_t{0}, F.size() / 4, F.size() / 2}) {
         for (int axis = 0; axis < 2; ++axis) {

@@ -22,7 +22,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 constexpr double pi = std::numbers::pi;
 
 // int_0^support r^power f(r) dr, Simpson over 4000 intervals (kinks at support/2 on a node).
@@ -194,7 +194,7 @@ double outerRingRadialForce(const test::ParticleScene2D& scene, Model& model, do
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector x = scene.particles.position[i];
         if (x.norm() < R - scene.spacing) continue;
-        radial += toDouble(model.forceOn(scene.particles, i, scene.neighbours.of(i))).dot(x.normalized());
+        radial += toDouble(model.forceOn(scene.particles, i, scene.neighbours.of(i))).dot(toDouble(x.normalized()));
     }
     return radial;
 }

@@ -24,7 +24,7 @@
 namespace meniscus {
 namespace {
 
-using Vector = Eigen::Vector2d;
+using Vector = RealVector<2>;
 constexpr double degree = std::numbers::pi / 180.0;
 const double none = std::numeric_limits<double>::quiet_NaN();
 
@@ -38,7 +38,7 @@ TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) 
             ASSERT_TRUE(contactAngleNormal<2>(intoWall, own, theta * degree, n));
             EXPECT_NEAR(n.norm(), 1.0, 1e-12);
             // The angle between n and the wall's normal (into the wall) is theta ...
-            EXPECT_NEAR(std::acos(std::clamp(n.dot(intoWall), -1.0, 1.0)) / degree, theta, 1e-9);
+            EXPECT_NEAR(std::acos(std::clamp(double(n.dot(intoWall)), -1.0, 1.0)) / degree, theta, 1e-9);
             // ... and its tangential part points along the own normal's (into the drop).
             if (theta > 0 && theta < 180) {
                 EXPECT_GT(n.x() * side, 0) << theta;
@@ -56,8 +56,8 @@ TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) 
     EXPECT_FALSE(contactAngleNormal<2>(intoWall, Vector(0, 1), 60 * degree, untouched));
     EXPECT_EQ(untouched, Vector(7, 7));
     // 3D: the tangent is the wall-plane part of the own normal.
-    Eigen::Vector3d n3;
-    ASSERT_TRUE(contactAngleNormal<3>(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0.3, -0.4, 0.5),
+    RealVector<3> n3;
+    ASSERT_TRUE(contactAngleNormal<3>(RealVector<3>(0, 0, -1), RealVector<3>(0.3, -0.4, 0.5),
                                       60 * degree, n3));
     EXPECT_NEAR(n3.z(), -0.5, 1e-12);
     EXPECT_NEAR(n3.x() / n3.y(), 0.3 / -0.4, 1e-12);
@@ -128,7 +128,7 @@ TEST(WallContactAngle, TheWettedWallIsNoSurfaceAndTheContactLineCarriesTheAngle)
         const double h = block.scene.kernel.h;
         const ContinuumSurfaceForce<2> csf(0.07, h);
         const Colour own = fluidColour(block.scene, csf.minimumGradient);
-        const WallContactAngle<2> condition({none, theta, none}, h, dx, csf.minimumGradient);
+        const WallContactAngle<2> condition({Real(none), Real(theta), Real(none)}, h, dx, csf.minimumGradient);
         const Colour c = corrected(block.scene, condition, csf.minimumGradient);
 
         // Without the wall in the colour the bottom layer is a surface (its gradient points
@@ -144,7 +144,7 @@ TEST(WallContactAngle, TheWettedWallIsNoSurfaceAndTheContactLineCarriesTheAngle)
         const Vector n = c.normal[block.corner];
         EXPECT_TRUE(c.has[block.corner]);
         EXPECT_NEAR(n.norm(), 1.0, 1e-12);
-        EXPECT_NEAR(std::acos(std::clamp(n.dot(Vector(0, -1)), -1.0, 1.0)) / degree, theta, 1e-9);
+        EXPECT_NEAR(std::acos(std::clamp(double(n.dot(Vector(0, -1))), -1.0, 1.0)) / degree, theta, 1e-9);
         EXPECT_LT(n.x(), 0);
         // ... while its grad c (the force's) is the colour's with the wall, not rotated:
         // into the fluid and the wall.
@@ -188,7 +188,7 @@ TEST(WallContactAngle, BlendsOverOneSmoothingLengthAboveTheFirstLayer) {
     const Colour own = fluidColour(block.scene, 0.1 / h);
     const Vector ownWithWall =
         colourWithWall(block.scene, second, own.gradient[second]).normalized();
-    const WallContactAngle<2> condition({none, theta, none}, h, dx, 0.1 / h);
+    const WallContactAngle<2> condition({Real(none), Real(theta), Real(none)}, h, dx, 0.1 / h);
     const Colour c = corrected(block.scene, condition, 0.1 / h);
     Vector angleNormal;
     ASSERT_TRUE(contactAngleNormal<2>(Vector(0, -1), ownWithWall, theta * degree, angleNormal));
