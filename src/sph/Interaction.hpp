@@ -147,7 +147,7 @@ void densityRates(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
     };
     const auto integrated = [&](std::size_t i) { return Walls == WallDensity::continuity || isFluid[i] != 0; };
     sumOverPairs(neighbours, particles.size(), Real(0), integrated, pair, [&](std::size_t i, Real rate) {
-        densityRate[i] = integrated(i) ? rate : 0.0;
+        densityRate[i] = integrated(i) ? rate : Real(0);
         return Real(0);
     });
 }
@@ -170,7 +170,7 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
                            const Eigen::Matrix<Real, Dim, Dim>* correction = nullptr) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     [[maybe_unused]] const Real nu = parameters.nu;
-    [[maybe_unused]] const Real eta2 = 0.01 * parameters.h * parameters.h;
+    [[maybe_unused]] const Real eta2 = Real(0.01) * parameters.h * parameters.h;
     [[maybe_unused]] const Real laminarEta2 = parameters.laminarEta2;
     [[maybe_unused]] const Real viscosityFactor = parameters.artificialAlpha * parameters.c0 * parameters.h;
 
@@ -200,7 +200,7 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
         ParticleTerms values{};
         values.pressureTerm = pressure[i] / (rho * rho);
         values.wallPressureTerm = std::max(Real(0), pressure[i]) / (rho * rho);
-        if constexpr (LaminarViscosity) values.inverseDensity = 1.0 / rho;
+        if constexpr (LaminarViscosity) values.inverseDensity = Real(1) / rho;
         return values;
     });
 
@@ -229,9 +229,9 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
         if constexpr (ArtificialViscosity) {
             // One division: mu_ij / rho_ij = h u.r / ((r^2 + 0.01 h^2) (rho_i + rho_j) / 2).
             const Real uDotR = (velocity[i] - velocity[j]).dot(rij);
-            if (uDotR < 0.0)
+            if (uDotR < Real(0))
                 factor -= viscosityFactor * uDotR /
-                          ((rij.squaredNorm() + eta2) * (0.5 * (density[i] + density[j])));
+                          ((rij.squaredNorm() + eta2) * (Real(0.5) * (density[i] + density[j])));
         }
         if constexpr (Corrected) {
             sums.toI -= (mass[j] * factor) * gradW;
@@ -290,7 +290,7 @@ WallCrossings fluidInsideWalls(const ParticleSet<Dim>& particles, const Neighbou
                                Real spacing) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     const std::size_t n = neighbours.size();
-    const Real halfSpacing = 0.5 * spacing;
+    const Real halfSpacing = Real(0.5) * spacing;
     const std::uint8_t* isFluid = particles.isFluid.data();
     std::vector<std::uint8_t> inside(n, 0);
     // Counts per particle of the wall cells it is in (a Real: the sums' type).

@@ -80,7 +80,7 @@ template <int Dim>
 Eigen::Matrix<Real, Dim, 1> correctedGradient(const Eigen::Matrix<Real, Dim, Dim>* correction,
                                                 const std::uint8_t* isFluid, std::size_t i, std::uint32_t j,
                                                 const Eigen::Matrix<Real, Dim, 1>& gradW) {
-    if (isFluid[i] && isFluid[j]) return 0.5 * ((correction[i] + correction[j]) * gradW);
+    if (isFluid[i] && isFluid[j]) return Real(0.5) * ((correction[i] + correction[j]) * gradW);
     return (isFluid[i] ? correction[i] : correction[j]) * gradW;
 }
 
