@@ -263,7 +263,8 @@ struct PairwiseCohesion {
 // here; for runs whose pressure term is corrected too (pressureGradient in sphSchemes):
 // the plain sum of the lattice adds up to 0.974 of the colour jump across the surface, as
 // the plain pressure force is 0.974 of grad p, so the two errors cancel in the Laplace jump;
-// correcting only the pressure lowers the jump by that factor.
+// correcting only the pressure lowers the jump (by 2.8-4% measured on staticDroplet2D at
+// R/dx 10-20, doc/validation.md session 8, against the 2.6% of that factor alone).
 template <int Dim>
 struct ContinuumSurfaceForce {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
