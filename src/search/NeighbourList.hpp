@@ -121,32 +121,49 @@ public:
             }
             const BlockRange range = threadBlocks(static_cast<std::size_t>(omp_get_thread_num()),
                                                   static_cast<std::size_t>(omp_get_num_threads()));
-        for (std::size_t b = range.first; b < range.last; ++b) {
-            Block& block = blocks_[b];
-            std::size_t used = 0;
-            for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
-                first_[i] = static_cast<std::uint32_t>(used);
-                const Vector xi = x[i];
-                const std::uint32_t self = static_cast<std::uint32_t>(i);
-                const bool activeI = active[i] != 0;
-                [[maybe_unused]] const std::uint32_t rankI = once ? rank[i] : 0;
-                const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
-                    // Room for every candidate of the row, so the branch-free write below
-                    // never overruns.
-                    if (block.index.size() < used + length) block.grow(used + length);
-                    std::uint32_t* index = block.index.data();
-                    Real* distance = block.weight.data();  // r^2 until the weights replace it
-                    if (once) {
-                        // The candidate's rank is its place in the cell order, where `row` points.
-                        const std::uint32_t rowRank = static_cast<std::uint32_t>(row - sortedBase);
-                        if (activeI) {
+            for (std::size_t b = range.first; b < range.last; ++b) {
+                Block& block = blocks_[b];
+                std::size_t used = 0;
+                for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
+                    first_[i] = static_cast<std::uint32_t>(used);
+                    const Vector xi = x[i];
+                    const std::uint32_t self = static_cast<std::uint32_t>(i);
+                    const bool activeI = active[i] != 0;
+                    [[maybe_unused]] const std::uint32_t rankI = once ? rank[i] : 0;
+                    const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
+                        // Room for every candidate of the row, so the branch-free write below
+                        // never overruns.
+                        if (block.index.size() < used + length) block.grow(used + length);
+                        std::uint32_t* index = block.index.data();
+                        Real* distance = block.weight.data();  // r^2 until the weights replace it
+                        if (once) {
+                            // The candidate's rank is its place in the cell order, where `row` points.
+                            const std::uint32_t rowRank = static_cast<std::uint32_t>(row - sortedBase);
+                            if (activeI) {
+                                for (std::uint32_t k = 0; k < length; ++k) {
+                                    const std::uint32_t j = row[k];
+                                    const Real r2 = (xi - x[j]).squaredNorm();
+                                    index[used] = j;
+                                    distance[used] = r2;
+                                    used += static_cast<std::size_t>((r2 < radius2) &
+                                                                     ((j >= realCount) | ((active[j] != 0) & (rowRank + k > rankI))));
+                                }
+                            } else {
+                                for (std::uint32_t k = 0; k < length; ++k) {
+                                    const std::uint32_t j = row[k];
+                                    const Real r2 = (xi - x[j]).squaredNorm();
+                                    index[used] = j;
+                                    distance[used] = r2;
+                                    used += static_cast<std::size_t>((r2 < radius2) & (active[j] != 0));
+                                }
+                            }
+                        } else if (activeI) {
                             for (std::uint32_t k = 0; k < length; ++k) {
                                 const std::uint32_t j = row[k];
                                 const Real r2 = (xi - x[j]).squaredNorm();
                                 index[used] = j;
                                 distance[used] = r2;
-                                used += static_cast<std::size_t>((r2 < radius2) &
-                                                                 ((j >= realCount) | ((active[j] != 0) & (rowRank + k > rankI))));
+                                used += static_cast<std::size_t>((r2 < radius2) & (j != self));
                             }
                         } else {
                             for (std::uint32_t k = 0; k < length; ++k) {
@@ -154,48 +171,31 @@ public:
                                 const Real r2 = (xi - x[j]).squaredNorm();
                                 index[used] = j;
                                 distance[used] = r2;
-                                used += static_cast<std::size_t>((r2 < radius2) & (active[j] != 0));
+                                used += static_cast<std::size_t>((r2 < radius2) & (j != self) & (active[j] != 0));
                             }
                         }
-                    } else if (activeI) {
-                        for (std::uint32_t k = 0; k < length; ++k) {
-                            const std::uint32_t j = row[k];
-                            const Real r2 = (xi - x[j]).squaredNorm();
-                            index[used] = j;
-                            distance[used] = r2;
-                            used += static_cast<std::size_t>((r2 < radius2) & (j != self));
-                        }
-                    } else {
-                        for (std::uint32_t k = 0; k < length; ++k) {
-                            const std::uint32_t j = row[k];
-                            const Real r2 = (xi - x[j]).squaredNorm();
-                            index[used] = j;
-                            distance[used] = r2;
-                            used += static_cast<std::size_t>((r2 < radius2) & (j != self) & (active[j] != 0));
-                        }
-                    }
-                };
-                // An inactive particle pairs only with active ones: rows without any are
-                // skipped (CellList::forEachActiveCandidateRow; the list is the same).
-                if (forward && activeI) cells.forEachForwardCandidateRow(i, visitRow);
-                else if (activeI) cells.forEachCandidateRow(i, visitRow);
-                else cells.forEachActiveCandidateRow(i, visitRow);
-                count_[i] = static_cast<std::uint32_t>(used - first_[i]);
-                Real* w = block.weight.data() + first_[i];
-                squareRootsInPlace(w, count_[i]);
-                for (std::uint32_t k = 0; k < count_[i]; ++k) w[k] = weight(w[k]);
+                    };
+                    // An inactive particle pairs only with active ones: rows without any are
+                    // skipped (CellList::forEachActiveCandidateRow; the list is the same).
+                    if (forward && activeI) cells.forEachForwardCandidateRow(i, visitRow);
+                    else if (activeI) cells.forEachCandidateRow(i, visitRow);
+                    else cells.forEachActiveCandidateRow(i, visitRow);
+                    count_[i] = static_cast<std::uint32_t>(used - first_[i]);
+                    Real* w = block.weight.data() + first_[i];
+                    squareRootsInPlace(w, count_[i]);
+                    for (std::uint32_t k = 0; k < count_[i]; ++k) w[k] = weight(w[k]);
+                }
+                blockPairs_[b] = used;
+                // The particles the block's pairs name (its rows and their j), for the range of
+                // the sweeps' accumulators each thread touches (touchedParticles).
+                std::uint32_t low = static_cast<std::uint32_t>(blockBegin(b));
+                std::uint32_t high = static_cast<std::uint32_t>(blockEnd(b));
+                for (std::size_t k = 0; k < used; ++k) {
+                    low = std::min(low, block.index[k]);
+                    high = std::max(high, block.index[k] + 1);
+                }
+                blockTouched_[b] = {low, high};
             }
-            blockPairs_[b] = used;
-            // The particles the block's pairs name (its rows and their j), for the range of
-            // the sweeps' accumulators each thread touches (touchedParticles).
-            std::uint32_t low = static_cast<std::uint32_t>(blockBegin(b));
-            std::uint32_t high = static_cast<std::uint32_t>(blockEnd(b));
-            for (std::size_t k = 0; k < used; ++k) {
-                low = std::min(low, block.index[k]);
-                high = std::max(high, block.index[k] + 1);
-            }
-            blockTouched_[b] = {low, high};
-        }
         }
         partitionRows();
     }
@@ -251,10 +251,10 @@ private:
     };
 
     RowRange touchedByBlocks(BlockRange blocks) const {
-        std::uint32_t low = std::numeric_limits<std::uint32_t>::max(), high = 0;
+        std::size_t low = std::numeric_limits<std::size_t>::max(), high = 0;
         for (std::size_t b = blocks.first; b < blocks.last; ++b) {
-            low = std::min(low, blockTouched_[b].low);
-            high = std::max(high, blockTouched_[b].high);
+            low = std::min(low, blockTouched_[b].first);
+            high = std::max(high, blockTouched_[b].last);
         }
         if (high == 0) return {0, 0};
         return {low, high};
@@ -310,11 +310,7 @@ private:
     std::vector<std::uint32_t> count_;
     std::vector<std::uint32_t> rank_;  // position of each particle in the cell order (once)
     std::vector<std::size_t> blockPairs_;  // pairs stored in each block (last build)
-    struct Touched {
-        std::uint32_t low;
-        std::uint32_t high;
-    };
-    std::vector<Touched> blockTouched_;  // the particles each block's pairs name: [low, high)
+    std::vector<RowRange> blockTouched_;  // the particles each block's pairs name: [first, last)
     std::vector<std::size_t> partition_;   // first block of each thread, then the block count
     std::size_t partitionTeam_ = 0;
     std::vector<RowRange> touched_;  // touchedParticles of each thread of partitionTeam_
