@@ -49,6 +49,14 @@
 #include <immintrin.h>
 #endif
 
+// The candidate test eight at a time with AVX-512 (double positions only; MENISCUS_SCALAR_SEARCH
+// keeps the scalar loops, to compare the two): the same pairs in the same order, the same
+// squared distances bit for bit (the same multiplications and additions, none fused).
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && !defined(MENISCUS_REAL_FLOAT) && \
+    !defined(MENISCUS_SCALAR_SEARCH)
+#define MENISCUS_SEARCH_AVX512 1
+#endif
+
 namespace meniscus {
 
 enum class PairStorage { bothSides, once };
@@ -125,15 +133,36 @@ public:
         blockTouched_.resize(blocks);
         if (staging_.size() < static_cast<std::size_t>(omp_get_max_threads()))
             staging_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#if MENISCUS_SEARCH_AVX512
+        // The candidates' coordinates (an array an axis) and active flags in cell order, so
+        // that eight candidates of a row are one contiguous load each: in the scratch buffer,
+        // which the sweeps use only after the build (25 bytes a particle in 3D, less than
+        // the sweeps' per-thread sums already hold there).
+        const std::size_t candidates = order.size();
+        Real* const sortedCoordinates =
+            scratch_.storage<Real>(Dim * candidates + (candidates + sizeof(Real) - 1) / sizeof(Real));
+        std::uint8_t* const sortedActive = reinterpret_cast<std::uint8_t*>(sortedCoordinates + Dim * candidates);
+#endif
         // The blocks of each thread: the partition of the last build (the same rows, about
         // the same work), so each thread searches the rows it swept and integrated.
 #pragma omp parallel
         {
-            // The ranks first, in the same parallel region (one start of the threads fewer).
+            // The ranks (and the sorted copies) first, in the same parallel region (one start
+            // of the threads fewer).
+#if MENISCUS_SEARCH_AVX512
+#pragma omp for schedule(static)
+            for (std::size_t k = 0; k < candidates; ++k) {
+                const std::uint32_t j = order[k];
+                if (once) rank_[j] = static_cast<std::uint32_t>(k);
+                for (int d = 0; d < Dim; ++d) sortedCoordinates[d * candidates + k] = x[j][d];
+                sortedActive[k] = active[j];
+            }
+#else
             if (once) {
 #pragma omp for schedule(static)
                 for (std::size_t k = 0; k < order.size(); ++k) rank_[order[k]] = static_cast<std::uint32_t>(k);
             }
+#endif
             const BlockRange range = threadBlocks(static_cast<std::size_t>(omp_get_thread_num()),
                                                   static_cast<std::size_t>(omp_get_num_threads()));
             // The block is filled in the thread's staging arrays (indices, and squared
@@ -150,6 +179,59 @@ public:
                     const std::uint32_t self = static_cast<std::uint32_t>(i);
                     const bool activeI = active[i] != 0;
                     [[maybe_unused]] const std::uint32_t rankI = once ? rank[i] : 0;
+#if MENISCUS_SEARCH_AVX512
+                    // The four tests of the scalar loops below, on eight candidates at once;
+                    // the kept ones are packed to the front (compress) and written whole, the
+                    // count advanced by their number.
+                    __m512d centre[Dim];
+                    for (int d = 0; d < Dim; ++d) centre[d] = _mm512_set1_pd(xi[d]);
+                    const __m512d radius2Lanes = _mm512_set1_pd(radius2);
+                    const __m256i selfLanes = _mm256_set1_epi32(static_cast<int>(self));
+                    const __m256i rankLanes = _mm256_set1_epi32(static_cast<int>(rankI));
+                    const __m256i realCountLanes = _mm256_set1_epi32(static_cast<int>(realCount));
+                    const __m256i laneOffsets = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+                    const auto activeLanes = [&](std::size_t at, __mmask8 lanes) {
+                        const __m128i flags = _mm_maskz_loadu_epi8(lanes, sortedActive + at);
+                        return static_cast<__mmask8>(_mm_test_epi8_mask(flags, flags));
+                    };
+                    const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
+                        // Room for every candidate of the row and a whole vector beyond.
+                        if (staging.index.size() < used + length + 8) staging.grow(used + length + 8);
+                        std::uint32_t* index = staging.index.data();
+                        Real* distance = staging.distance.data();
+                        const std::size_t rowRank = static_cast<std::size_t>(row - sortedBase);
+                        for (std::uint32_t k = 0; k < length; k += 8) {
+                            const std::uint32_t left = length - k;
+                            const __mmask8 lanes = left >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << left) - 1);
+                            const std::size_t at = rowRank + k;
+                            __m512d r2 = _mm512_setzero_pd();
+                            for (int d = 0; d < Dim; ++d) {
+                                const __m512d difference =
+                                    _mm512_sub_pd(centre[d], _mm512_maskz_loadu_pd(lanes, sortedCoordinates + d * candidates + at));
+                                const __m512d square = _mm512_mul_pd(difference, difference);
+                                r2 = d == 0 ? square : _mm512_add_pd(r2, square);
+                            }
+                            __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, radius2Lanes, _CMP_LT_OQ);
+                            const __m256i j = _mm256_maskz_loadu_epi32(lanes, row + k);
+                            if (once) {
+                                const __mmask8 activeJ = activeLanes(at, lanes);
+                                if (activeI) {
+                                    const __m256i ranks = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(at)), laneOffsets);
+                                    keep &= _mm256_cmpge_epu32_mask(j, realCountLanes) |
+                                            (activeJ & _mm256_cmpgt_epu32_mask(ranks, rankLanes));
+                                } else {
+                                    keep &= activeJ;
+                                }
+                            } else {
+                                keep &= _mm256_cmpneq_epu32_mask(j, selfLanes);
+                                if (!activeI) keep &= activeLanes(at, lanes);
+                            }
+                            _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + used), _mm256_maskz_compress_epi32(keep, j));
+                            _mm512_storeu_pd(distance + used, _mm512_maskz_compress_pd(keep, r2));
+                            used += static_cast<std::size_t>(__builtin_popcount(keep));
+                        }
+                    };
+#else
                     const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
                         // Room for every candidate of the row, so the branch-free write below
                         // never overruns.
@@ -195,6 +277,7 @@ public:
                             }
                         }
                     };
+#endif
                     // An inactive particle pairs only with active ones: rows without any are
                     // skipped (CellList::forEachActiveCandidateRow; the list is the same).
                     if (forward && activeI) cells.forEachForwardCandidateRow(i, visitRow);
