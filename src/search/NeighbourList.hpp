@@ -50,8 +50,8 @@
 #endif
 
 // The candidate test eight at a time with AVX-512 (double positions only; MENISCUS_SCALAR_SEARCH
-// keeps the scalar loops, to compare the two): the same pairs in the same order, the same
-// squared distances bit for bit (the same multiplications and additions, none fused).
+// keeps the scalar loops, to compare the two): the same pairs in the same order, with the
+// squared distances of the scalar loops bit for bit (the same operations, below).
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && !defined(MENISCUS_REAL_FLOAT) && \
     !defined(MENISCUS_SCALAR_SEARCH)
 #define MENISCUS_SEARCH_AVX512 1
@@ -204,13 +204,21 @@ public:
                             const std::uint32_t left = length - k;
                             const __mmask8 lanes = left >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << left) - 1);
                             const std::size_t at = rowRank + k;
-                            __m512d r2 = _mm512_setzero_pd();
-                            for (int d = 0; d < Dim; ++d) {
-                                const __m512d difference =
-                                    _mm512_sub_pd(centre[d], _mm512_maskz_loadu_pd(lanes, sortedCoordinates + d * candidates + at));
-                                const __m512d square = _mm512_mul_pd(difference, difference);
-                                r2 = d == 0 ? square : _mm512_add_pd(r2, square);
-                            }
+                            // The squared distance as GCC compiles the scalar loops' Eigen
+                            // squaredNorm with FMA: dx^2 + dy^2 unfused (one packed multiply,
+                            // then an add), dz^2 fused onto it. The _round forms are builtins
+                            // that GCC does not contract, as it would the plain intrinsics (their
+                            // maskz forms: GCC 12's unmasked ones read an undefined register,
+                            // which -Wmaybe-uninitialized reports).
+                            constexpr int nearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+                            __m512d difference[Dim];
+                            for (int d = 0; d < Dim; ++d)
+                                difference[d] = _mm512_maskz_sub_round_pd(
+                                    0xFF, centre[d], _mm512_maskz_loadu_pd(lanes, sortedCoordinates + d * candidates + at), nearest);
+                            __m512d r2 = _mm512_maskz_add_round_pd(
+                                0xFF, _mm512_maskz_mul_round_pd(0xFF, difference[0], difference[0], nearest),
+                                _mm512_maskz_mul_round_pd(0xFF, difference[1], difference[1], nearest), nearest);
+                            if constexpr (Dim == 3) r2 = _mm512_fmadd_pd(difference[2], difference[2], r2);
                             __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, radius2Lanes, _CMP_LT_OQ);
                             const __m256i j = _mm256_maskz_loadu_epi32(lanes, row + k);
                             if (once) {
