@@ -152,6 +152,7 @@ struct Scene {
     ParticleSet<Dim> particles;
     CellList<Dim> cells{2};  // half-support cells, as the solver
     NeighbourList neighbours;
+    NeighbourList onceList;  // the solver's storage: each pair once (PairStorage::once)
     HalfNeighbourList half;  // the prototype of HalfListSweeps.hpp
     ThreadCopies<double> halfRates;
     ThreadCopies<Vector> halfAccelerations;
@@ -177,6 +178,11 @@ struct Scene {
 
     void buildList() {
         neighbours.build(cells, particles.position, support(), particles.isFluid.data(), weight());
+    }
+    // The list the solver builds (Solver.cpp, rebuildNeighbours): each pair once.
+    void buildOnceList() {
+        onceList.build(cells, particles.position, support(), particles.isFluid.data(), weight(), 0,
+                       PairStorage::once);
     }
     // The sweeps as the solver calls them for the dam break (Solver.cpp, advanceDensity and
     // updateAccelerations: dynamic walls, diffusion, artificial viscosity).
@@ -466,6 +472,9 @@ void registerScene(const SceneSpec& spec) {
         state.counters["pairsPerParticle"] = s.pairsPerParticle;
         state.counters["listBytesPerParticle"] = s.listBytesPerParticle;
         state.counters["listMinBytesPerParticle"] = s.listMinimumBytesPerParticle;
+    });
+    add("NeighbourListBuildOnce", [](benchmark::State& state, S& s) {
+        for (auto _ : state) s.buildOnceList();
     });
     add("DensitySweep_List", [](benchmark::State& state, S& s) {
         for (auto _ : state) s.densityFromList();

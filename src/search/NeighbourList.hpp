@@ -183,22 +183,31 @@ public:
                     // The four tests of the scalar loops below, on eight candidates at once;
                     // the kept ones are packed to the front (compress) and written whole, the
                     // count advanced by their number.
-                    __m512d centre[Dim];
-                    for (int d = 0; d < Dim; ++d) centre[d] = _mm512_set1_pd(xi[d]);
-                    const __m512d radius2Lanes = _mm512_set1_pd(radius2);
-                    const __m256i selfLanes = _mm256_set1_epi32(static_cast<int>(self));
-                    const __m256i rankLanes = _mm256_set1_epi32(static_cast<int>(rankI));
-                    const __m256i realCountLanes = _mm256_set1_epi32(static_cast<int>(realCount));
-                    const __m256i laneOffsets = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-                    const auto activeLanes = [&](std::size_t at, __mmask8 lanes) {
-                        const __m128i flags = _mm_maskz_loadu_epi8(lanes, sortedActive + at);
-                        return static_cast<__mmask8>(_mm_test_epi8_mask(flags, flags));
-                    };
                     const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
                         // Room for every candidate of the row and a whole vector beyond.
                         if (staging.index.size() < used + length + 8) staging.grow(used + length + 8);
-                        std::uint32_t* index = staging.index.data();
-                        Real* distance = staging.distance.data();
+                        // Everything the loop reads in locals, not through the captured
+                        // references: a vector store may alias anything (__m256i is
+                        // may_alias), so the compiler would reload each captured value, and
+                        // the count, after every store.
+                        std::uint32_t* const index = staging.index.data();
+                        Real* const distance = staging.distance.data();
+                        const Real* const coordinates = sortedCoordinates;
+                        const std::uint8_t* const flags = sortedActive;
+                        const std::size_t stride = candidates;
+                        const bool pairOnce = once, rowActive = activeI;
+                        __m512d centre[Dim];
+                        for (int d = 0; d < Dim; ++d) centre[d] = _mm512_set1_pd(xi[d]);
+                        const __m512d radius2Lanes = _mm512_set1_pd(radius2);
+                        const __m256i selfLanes = _mm256_set1_epi32(static_cast<int>(self));
+                        const __m256i rankLanes = _mm256_set1_epi32(static_cast<int>(rankI));
+                        const __m256i realCountLanes = _mm256_set1_epi32(static_cast<int>(realCount));
+                        const __m256i laneOffsets = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+                        const auto activeLanes = [flags](std::size_t at, __mmask8 lanes) {
+                            const __m128i values = _mm_maskz_loadu_epi8(lanes, flags + at);
+                            return static_cast<__mmask8>(_mm_test_epi8_mask(values, values));
+                        };
+                        std::size_t kept = used;
                         const std::size_t rowRank = static_cast<std::size_t>(row - sortedBase);
                         for (std::uint32_t k = 0; k < length; k += 8) {
                             const std::uint32_t left = length - k;
@@ -214,16 +223,16 @@ public:
                             __m512d difference[Dim];
                             for (int d = 0; d < Dim; ++d)
                                 difference[d] = _mm512_maskz_sub_round_pd(
-                                    0xFF, centre[d], _mm512_maskz_loadu_pd(lanes, sortedCoordinates + d * candidates + at), nearest);
+                                    0xFF, centre[d], _mm512_maskz_loadu_pd(lanes, coordinates + d * stride + at), nearest);
                             __m512d r2 = _mm512_maskz_add_round_pd(
                                 0xFF, _mm512_maskz_mul_round_pd(0xFF, difference[0], difference[0], nearest),
                                 _mm512_maskz_mul_round_pd(0xFF, difference[1], difference[1], nearest), nearest);
                             if constexpr (Dim == 3) r2 = _mm512_fmadd_pd(difference[2], difference[2], r2);
                             __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, radius2Lanes, _CMP_LT_OQ);
                             const __m256i j = _mm256_maskz_loadu_epi32(lanes, row + k);
-                            if (once) {
+                            if (pairOnce) {
                                 const __mmask8 activeJ = activeLanes(at, lanes);
-                                if (activeI) {
+                                if (rowActive) {
                                     const __m256i ranks = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(at)), laneOffsets);
                                     keep &= _mm256_cmpge_epu32_mask(j, realCountLanes) |
                                             (activeJ & _mm256_cmpgt_epu32_mask(ranks, rankLanes));
@@ -232,12 +241,13 @@ public:
                                 }
                             } else {
                                 keep &= _mm256_cmpneq_epu32_mask(j, selfLanes);
-                                if (!activeI) keep &= activeLanes(at, lanes);
+                                if (!rowActive) keep &= activeLanes(at, lanes);
                             }
-                            _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + used), _mm256_maskz_compress_epi32(keep, j));
-                            _mm512_storeu_pd(distance + used, _mm512_maskz_compress_pd(keep, r2));
-                            used += static_cast<std::size_t>(__builtin_popcount(keep));
+                            _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + kept), _mm256_maskz_compress_epi32(keep, j));
+                            _mm512_storeu_pd(distance + kept, _mm512_maskz_compress_pd(keep, r2));
+                            kept += static_cast<std::size_t>(__builtin_popcount(keep));
                         }
+                        used = kept;
                     };
 #else
                     const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
