@@ -1,6 +1,7 @@
 #include "core/Log.hpp"
 
 #include "core/Real.hpp"
+#include "core/VectorInstructions.hpp"
 
 #include <omp.h>
 #include <unistd.h>
@@ -50,8 +51,10 @@ BannerFacts currentBannerFacts(const std::string& commandLine,
 #else
     const char* mode = "debug";
 #endif
-    // The precision of the particle data (cmake -DMENISCUS_REAL, core/Real.hpp): which build ran.
-    facts.build = facts.version + " (" + compilerName() + ", " + mode + ", particle data " + realName + ")";
+    // The precision of the particle data (cmake -DMENISCUS_REAL, core/Real.hpp) and the
+    // neighbour search's instructions (core/VectorInstructions.hpp): which build ran.
+    facts.build = facts.version + " (" + compilerName() + ", " + mode + ", particle data " + realName +
+                  ", search " + searchInstructions() + ")";
     facts.exec = commandLine;
 
     const std::time_t now = std::time(nullptr);

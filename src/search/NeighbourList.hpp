@@ -14,7 +14,8 @@
 // keep their capacity from step to step (no allocation once warm but where a block grows).
 // The candidates of a row of cells are filtered without a branch (write, then advance the
 // count by the test's 0 or 1): about a third of the candidates are neighbours in 2D, a
-// branch on the distance test is mispredicted often.
+// branch on the distance test is mispredicted often. With AVX-512 eight candidates are
+// tested at once and the kept ones compressed (MENISCUS_SEARCH_AVX512 below).
 //
 // Two storages (PairStorage): bothSides, every pair in the rows of both particles (the
 // sweeps gather: each row sums its own pairs), or once, each pair in one row only (the
@@ -32,6 +33,7 @@
 
 #include "core/Real.hpp"
 #include "core/ScratchBuffer.hpp"
+#include "core/VectorInstructions.hpp"
 #include "search/CellList.hpp"
 
 #include <Eigen/Core>
@@ -49,13 +51,9 @@
 #include <immintrin.h>
 #endif
 
-// The candidate test eight at a time with AVX-512 (double positions only; MENISCUS_SCALAR_SEARCH
-// keeps the scalar loops, to compare the two): the same pairs in the same order, with the
-// squared distances of the scalar loops bit for bit (the same operations, below).
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && !defined(MENISCUS_REAL_FLOAT) && \
-    !defined(MENISCUS_SCALAR_SEARCH)
-#define MENISCUS_SEARCH_AVX512 1
-#endif
+// The candidate test eight at a time with AVX-512 (MENISCUS_SEARCH_AVX512, core/VectorInstructions.hpp):
+// the same pairs in the same order as the scalar loops, with their squared distances bit for
+// bit (the same operations, below).
 
 namespace meniscus {
 
@@ -136,8 +134,9 @@ public:
 #if MENISCUS_SEARCH_AVX512
         // The candidates' coordinates (an array an axis) and active flags in cell order, so
         // that eight candidates of a row are one contiguous load each: in the scratch buffer,
-        // which the sweeps use only after the build (25 bytes a particle in 3D, less than
-        // the sweeps' per-thread sums already hold there).
+        // which the sweeps use only after the build (25 bytes a particle in 3D, about what
+        // the sweeps' per-thread sums of 3-vectors already hold there: the peak memory does
+        // not rise, benchmarks/results/throughput.md, session 10).
         const std::size_t candidates = order.size();
         Real* const sortedCoordinates =
             scratch_.storage<Real>(Dim * candidates + (candidates + sizeof(Real) - 1) / sizeof(Real));

@@ -3,6 +3,7 @@
 
 #include "core/CommandLine.hpp"
 #include "core/Log.hpp"
+#include "core/VectorInstructions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,8 @@ TEST(Banner, CurrentFactsOfThisProcess) {
     const BannerFacts facts = currentBannerFacts(cl.commandLine(), cl.caseDir());
     EXPECT_EQ(facts.version, MENISCUS_VERSION);
     EXPECT_EQ(facts.build.rfind(MENISCUS_VERSION, 0), 0u) << facts.build;
+    // The Build line says which neighbour-search path this build runs.
+    EXPECT_NE(facts.build.find(std::string("search ") + searchInstructions()), std::string::npos) << facts.build;
     EXPECT_EQ(facts.exec, "meniscus");
     EXPECT_EQ(facts.caseDir, std::filesystem::current_path().string());
     EXPECT_EQ(facts.date.size(), 11u) << facts.date;  // "Jun 03 2024"
