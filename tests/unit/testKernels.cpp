@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -44,17 +45,33 @@ std::vector<double> pieceBoundaries() {
         return {};  // Wendland kernels are one polynomial up to the support
 }
 
+// The distance in q from q to the nearest end of its polynomial piece (a piece boundary or the
+// support), at most 0.5: the scale on which the piece's polynomial varies there.
+template <class Kernel>
+double pieceScale(double q) {
+    double scale = std::min(0.5, Kernel::supportFactor - q);
+    for (double boundary : pieceBoundaries<Kernel>()) scale = std::min(scale, std::abs(q - boundary));
+    return scale;
+}
+
 template <class Kernel>
 void checkDerivative(const Kernel& kernel) {
     // Inside each piece of every kernel (pieces meet at q = 1, 2; supports are 2 and 3).
     for (double q : {0.1, 0.5, 0.9, 1.1, 1.5, 1.9, 2.1, 2.5, 2.9}) {
         if (q >= Kernel::supportFactor) continue;
         const double r = q * kernel.h;
-        // The step: 1e-6 h in double; in float, whose spacing at r = h is 1.2e-7 h, eps^(1/3) h,
-        // the step that balances the difference's truncation and its round-off (W's ulps over
-        // the step), both then 1e-5..1e-4 of the slope.
-        const double step = (test::realIsFloat ? std::cbrt(test::realEpsilon) : 1e-6) * kernel.h;
-        const double difference = (kernel.value(r + step) - kernel.value(r - step)) / (2 * step);
+        // The fourth-order central difference (-W(r+2s) + 8 W(r+s) - 8 W(r-s) + W(r-2s)) / 12s,
+        // truncation s^4/30 W^(5). The step: 1e-6 h in double (truncation and round-off both
+        // far below the 1e-6 tolerance). In float, whose spacing at r = h is 1.2e-7 h, 1e-6 h
+        // is not a step; there s = 0.05 pieceScale h: the truncation goes as (s/pieceScale)^4
+        // near a piece's end (W ~ (q_end - q)^n there) and the round-off as eps W/(s W'), so
+        // both stay small against the slope at every q; measured in float (all kernels, 2D
+        // and 3D, -O3 -march=native and -O1): at most 2.9e-5 of the slope (243 ulps, quintic
+        // at q = 0.1, round-off), within the floor of 2048 ulps. (The second-order difference
+        // at eps^(1/3) h gave 1e-3..5e-3 near the support: its truncation.)
+        const double step = (test::realIsFloat ? 0.05 * pieceScale<Kernel>(q) : 1e-6) * kernel.h;
+        const auto w = [&](double x) { return static_cast<double>(kernel.value(x)); };
+        const double difference = (-w(r + 2 * step) + 8 * w(r + step) - 8 * w(r - step) + w(r - 2 * step)) / (12 * step);
         EXPECT_NEAR(kernel.derivative(r), difference, test::roundOffFloor(1e-6, 2048) * std::abs(difference) + 1e-9)
             << Kernel::name << " at q = " << q;
     }
