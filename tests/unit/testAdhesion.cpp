@@ -15,6 +15,7 @@
 #include "sph/AdhesionSettings.hpp"
 #include "sph/SurfaceTension.hpp"
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 #include "support/WettingInput.hpp"
 #include "support/PostScene.hpp"
 
@@ -151,15 +152,18 @@ TEST(AkinciAdhesionForce, PullsTowardsTheWallAsAForcePerGroup) {
             expected -= Real(beta * scene.particles.mass[onFirst] * scene.particles.mass[k] *
                              A.value(r.norm()) / r.norm()) * r;
     }
-    EXPECT_LT(F.y(), 0);                             // towards the wall
-    EXPECT_NEAR(F.x(), 0, 1e-12 * std::abs(F.y()));  // symmetric above the wall
-    EXPECT_NEAR((F - expected).norm(), 0, 1e-12 * expected.norm());
+    // Sums of the wall terms in another order: round-off, in float 8 ulps of the force
+    // (measured 1.5 ulps for F.x, 1.1 for F - expected, 0.7 for the mass scaling).
+    constexpr double sumTolerance = test::roundOffFloor(1e-12, 8);
+    EXPECT_LT(F.y(), 0);                                     // towards the wall
+    EXPECT_NEAR(F.x(), 0, sumTolerance * std::abs(F.y()));  // symmetric above the wall
+    EXPECT_NEAR((F - expected).norm(), 0, sumTolerance * expected.norm());
     EXPECT_GT(expected.norm(), 0);
     EXPECT_EQ(adhesion.forceOn(scene.particles, onSecond, scene.neighbours.of(onSecond)).norm(),
               0);  // no beta
     const Vector Fheavy = adhesion.forceOn(scene.particles, heavy, scene.neighbours.of(heavy));
     const Vector Flight = adhesion.forceOn(scene.particles, light, scene.neighbours.of(light));
-    EXPECT_NEAR(Fheavy.y(), 3 * Flight.y(), 1e-12 * std::abs(Fheavy.y()));
+    EXPECT_NEAR(Fheavy.y(), 3 * Flight.y(), sumTolerance * std::abs(Fheavy.y()));
     // Fluid neighbours take no part: the fluid particles' mutual distances are within reach
     // of nothing here, and a particle far from the wall feels nothing.
     test::ParticleScene2D far(dx, 1000);

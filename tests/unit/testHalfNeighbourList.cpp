@@ -11,7 +11,12 @@
 //    curvature; not with
 //    ghosts, which surface tension does not run with). Tolerance: the largest difference
 //    over the particles, at most 1e-12 of the largest magnitude of that rate (the sums hold
-//    the same terms in another order; round-off is ~1e-16 of a term times ~30 terms).
+//    the same terms in another order; round-off is ~1e-16 of a term times ~30 terms). In
+//    the float build (-DMENISCUS_REAL=float) that round-off is float's: 16 ulps (1.9e-6)
+//    for the rates, worst measured 5.0 ulps (6.0e-7, Akinci's force; the largest |a| 1.8
+//    ulps), and 64 ulps (7.6e-6) for the shift with the free-surface treatment, worst
+//    measured 21 ulps (2.6e-6: the shift less its normal part, a difference), over 2D, 3D
+//    and ghosts, 1 to 3 threads.
 
 #include "particles/ParticleSet.hpp"
 #include "search/CellList.hpp"
@@ -27,6 +32,8 @@
 #include "sph/Adhesion.hpp"
 #include "sph/SurfaceTension.hpp"
 
+#include "support/RoundOff.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -40,7 +47,8 @@
 namespace meniscus {
 namespace {
 
-constexpr double tolerance = 1e-12;
+constexpr double tolerance = test::roundOffFloor(1e-12, 16);
+constexpr double surfaceShiftTolerance = test::roundOffFloor(1e-12, 64);
 constexpr double dx = 0.01, rho0 = 1000.0;
 
 template <class T>
@@ -235,7 +243,7 @@ void expectSameRates(Cloud<Dim>& cloud) {
     };
     particleShifts(cloud.particles, cloud.once, cloud.kernel, dx, 0.2, 0.1, shiftA, &surfaceA, refreshGhosts);
     particleShifts(cloud.particles, cloud.bothSides, cloud.kernel, dx, 0.2, 0.1, shiftB, &surfaceB, refreshGhosts);
-    EXPECT_LE(relativeDifference(shiftA, shiftB, n), tolerance) << "shift with the free-surface treatment";
+    EXPECT_LE(relativeDifference(shiftA, shiftB, n), surfaceShiftTolerance) << "shift with the free-surface treatment";
     std::size_t nearSurface = 0, sameRegion = 0;
     for (std::size_t i = 0; i < cloud.rows; ++i) {
         sameRegion += surfaceA.region[i] == surfaceB.region[i];

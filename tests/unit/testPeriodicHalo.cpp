@@ -6,6 +6,8 @@
 #include "search/NeighbourList.hpp"
 #include "search/PeriodicHalo.hpp"
 
+#include "support/RoundOff.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,8 +107,11 @@ TEST(PeriodicHalo, AParticleCrossingAFaceReappearsOnTheOtherSide) {
     halo.build(particles, support);
     EXPECT_EQ(particles.size(), halo.realCount() + halo.ghostCount());
     EXPECT_EQ(halo.realCount(), 100u);
-    EXPECT_NEAR(particles.position[9].x(), 0.05, 1e-12);
-    EXPECT_NEAR(particles.position[9].y(), 0.95, 1e-12);
+    // The wrapped coordinates (0.95 + 0.1 - 1, 0.05 - 0.1 + 1) carry the round-off of numbers
+    // of the domain's length 1: in float, 2 ulps of 1 (measured 0.4 and 0.1 ulp).
+    constexpr double wrapTolerance = test::roundOffFloor(1e-12, 2);
+    EXPECT_NEAR(particles.position[9].x(), 0.05, wrapTolerance);
+    EXPECT_NEAR(particles.position[9].y(), 0.95, wrapTolerance);
     EXPECT_EQ(particles.id[9], 1234);  // removing and re-adding ghosts keeps the real ids
     // Its ghosts: one shifted by +1 in x, one by -1 in y, one by both.
     int ghosts = 0;
