@@ -66,7 +66,6 @@ struct SurfaceEnergyTension {
     // relative (its finite-difference test, testSurfaceEnergy, resolves 1e-6 of the force).
     void prepare(const ParticleSet<Dim>& particles, const NeighbourList& neighbours) {
         const std::size_t n = particles.size();
-        const auto weightOf = gradientWeight(kernel);
         density.assign(n, 0.0);
         volume.assign(n, 0.0);
         gradient.assign(n, Vector::Zero());
@@ -127,6 +126,10 @@ struct SurfaceEnergyTension {
         return 2.0 * sigma * sum;
     }
 
+    // F(r) from the distance (gradientWeight, sph/Kernels.hpp), 0 for coincident particles:
+    // their pair has no direction, and W'(0) / 0 would be NaN.
+    Real weightOf(Real r) const { return r > Real(0) ? gradientWeight(kernel)(r) : Real(0); }
+
     // F' (r) = (W''(r) - F(r)) / r, W'' by a central difference of the kernel's derivative
     // (step 1e-5 h: relative error about 1e-10, and the same value for i, j and j, i).
     Real weightDerivative(Real r, Real F) const {
@@ -142,7 +145,6 @@ struct SurfaceEnergyTension {
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i,
                    const NeighbourList::Neighbours& list) const {
         Vector sum = Vector::Zero(), volumeTerm = Vector::Zero();
-        const auto weightOf = gradientWeight(kernel);
         const Vector xi = p.position[i];
         for (std::uint32_t k = 0; k < list.count; ++k) {
             const std::uint32_t j = list.index[k];
