@@ -74,6 +74,14 @@ public:
                 if (settings.correctedColourGradient)
                     how << "; colour gradient with the kernel-gradient correction (L_i + L_j) / 2 grad W "
                            "(Bonet & Lok 1999)";
+                if (settings.interfaceCurvature) {
+                    csf.useInterfaceCurvature(kernel);
+                    how << "; curvature moved out to the interface by the depth of the surface layer's kernel "
+                           "sums in a flat interface's colour, taken by the deeper particles";
+                }
+                csf.extendCurvature = settings.extendCurvature;
+                if (settings.extendCurvature)
+                    how << "; below the threshold the neighbours' mean curvature and the particle's own grad c";
                 addWallContactAngle(csf, wetting, kernel.h, spacing, how);
                 break;
             }

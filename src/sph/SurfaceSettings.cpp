@@ -30,18 +30,25 @@ SurfaceTensionSettings readSurfaceTensionSettings(const Dictionary& surfacePrope
     settings.file = surfaceProperties.name();
     if (!surfaceProperties.found("surfaceTension")) return settings;
     const Dictionary& dict = surfaceProperties.subDict("surfaceTension");
-    dict.checkKeywords({"model", "sigma", "gamma", "correction"});
+    dict.checkKeywords({"model", "sigma", "gamma", "correction", "curvature", "extendCurvature"});
     settings.model = surfaceTensionModelNamed(dict.getChoice("model", surfaceTensionModelNames()));
     if (dict.found("sigma")) settings.sigma = dict.get<double>("sigma");
     if (dict.found("gamma")) settings.gamma = dict.get<double>("gamma");
     if (dict.found("correction"))
         settings.correctedColourGradient = dict.getChoice("correction", {"none", "kernelGradient"}) == "kernelGradient";
+    if (dict.found("curvature"))
+        settings.interfaceCurvature = dict.getChoice("curvature", {"particle", "interface"}) == "interface";
+    if (dict.found("extendCurvature")) settings.extendCurvature = dict.get<bool>("extendCurvature");
     if (settings.model == SurfaceTensionModel::none) return settings;
 
     const std::string model = toString(settings.model);
     if (settings.correctedColourGradient && settings.model != SurfaceTensionModel::csf)
         dict.fail("correction", "the kernel-gradient correction of the colour gradient is csf's only (model " + model +
                                     " has none): remove it or set model csf");
+    for (const char* keyword : {"curvature", "extendCurvature"})
+        if (dict.found(keyword) && settings.model != SurfaceTensionModel::csf)
+            dict.fail(keyword, std::string(keyword) + " is csf's curvature option only (model " + model +
+                                   " has no curvature estimate): remove it or set model csf");
     if (settings.sigma && settings.gamma)
         dict.fail("gamma", "give either sigma (N/m) or the raw coefficient gamma, not both");
     if (settings.sigma && !(*settings.sigma > 0)) dict.fail("sigma", "sigma must be positive (N/m)");

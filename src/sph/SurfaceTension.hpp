@@ -25,6 +25,7 @@
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
+#include "sph/FlatInterfaceColour.hpp"  // csf's optional interface curvature
 #include "sph/KernelCorrection.hpp"  // csf's optional corrected colour gradient
 
 #include <Eigen/Core>
@@ -34,6 +35,7 @@
 #include <concepts>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 namespace meniscus {
@@ -265,6 +267,24 @@ struct PairwiseCohesion {
 // the plain pressure force is 0.974 of grad p, so the two errors cancel in the Laplace jump;
 // correcting only the pressure lowers the jump (by 2.8-4% measured on staticDroplet2D at
 // R/dx 10-20, doc/validation.md session 8, against the 2.6% of that factor alone).
+// Two options (doc/validation.md, "csf: the curvature at the interface (session 11)"), both
+// off by default:
+//  - interface curvature (`curvature interface;`): kappa_i above is that of the level surface
+//    through particle i, 1 / r_i on a disc, and the force is doubled over the fluid half of
+//    the colour's layer, which lies inside the interface: the jump comes out sigma / (R - e)
+//    with e of about half a spacing (measured: the outer ring of a ring disc at 1.057 / R,
+//    1.027, 1.013 at R/dx 10, 20, 40). Moving each curvature out to the interface, along
+//    the particle's depth d_i below it, kappa_I = kappa_i / (1 + kappa_i d_i / (Dim - 1))
+//    (parallel surfaces of a sphere or circle), with d_i the depth at which a flat
+//    interface's colour equals i's kernel sum c_i = sum_j V_j W_ij
+//    (sph/FlatInterfaceColour.hpp), leaves an error of second order. c_i measures d_i only
+//    in the surface layer (d below about h/2); the deeper particles with a normal take the
+//    layer's curvature, as the extension below gives it.
+//  - extended curvature (`extendCurvature yes;`): a particle whose colour gradient is below
+//    the normal threshold has no normal and so, above, no force, although its grad c is part
+//    of the layer's colour (2-5% of it at R/dx 10-40, independent of dx: session 8's
+//    decomposition). With the option it takes the Shepard mean of its neighbours' curvatures
+//    (those with a normal; weights V_j |F_ij|) and carries the force of its own grad c.
 template <int Dim>
 struct ContinuumSurfaceForce {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
@@ -313,15 +333,94 @@ struct ContinuumSurfaceForce {
                              hasNormal[i] && normalisation > Real(0) ? -(Dim - 1) * divergence / normalisation : Real(0);
                          return Real(0);
                      });
+        if (interfaceColour || extendCurvature) {
+            curvatureSource = hasNormal;
+            if (interfaceColour) moveCurvaturesToTheInterface(particles, neighbours, volume);
+            extendCurvatures(particles, neighbours, volume);
+        }
+    }
+
+    // `curvature interface;` with this kernel.
+    template <class Kernel>
+    void useInterfaceCurvature(const Kernel& kernel) {
+        interfaceColour.emplace(kernel);
+        kernelValue = [kernel](Real r) { return kernel.value(r); };
+        surfaceLayerColour = interfaceColour->colour(kernel.h / 2);
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours&) const {
-        if (!hasNormal[i]) return Vector::Zero();
+        if (!hasNormal[i] && !extendCurvature) return Vector::Zero();
         return (Real(2) * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
+    }
+
+    // `curvature interface;`: kappa_i / (1 + kappa_i d_i / (Dim - 1)) for the particles of the
+    // surface layer, those with a normal whose kernel sum c_i = V_i W(0) + sum_j V_j W_ij
+    // (fluid j) is at most the flat profile's colour at h/2, with d_i = interfaceColour->depth(c_i).
+    // Deeper in, the profile flattens towards 1 (at h = 1.3 dx: c = 0.76 at 0.5 dx, 0.987 at
+    // 1.5 dx) and the particles' sums scatter about it by a percent (a lattice's bulk sum is
+    // 1.0105): d_i is lost there, and the deeper particles with a normal take the surface
+    // layer's curvature instead, as extendCurvatures gives it.
+    void moveCurvaturesToTheInterface(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
+                                      const Real* volume) {
+        const std::uint8_t* isFluid = particles.isFluid.data();
+        const Vector* position = particles.position.data();
+        const auto pair = [&](std::size_t i, std::uint32_t j, Real) {
+            if (!(isFluid[i] && isFluid[j])) return PairTerms<Real>{Real(0), Real(0)};
+            const Real w = kernelValue((position[i] - position[j]).norm());
+            return PairTerms<Real>{volume[j] * w, volume[i] * w};
+        };
+        const Real self = kernelValue(Real(0));
+        depth.assign(particles.size(), Real(0));
+        sumOverPairs(neighbours, Real(0), [&](std::size_t i) { return hasNormal[i] != 0; }, pair,
+                     [&](std::size_t i, Real sum) {
+                         if (!hasNormal[i]) return Real(0);
+                         const Real colour = sum + volume[i] * self;
+                         curvatureSource[i] = colour <= surfaceLayerColour ? 1 : 0;
+                         if (!curvatureSource[i]) return Real(0);
+                         depth[i] = interfaceColour->depth(colour);
+                         // A particle outside a small drop's interface (d_i < 0) could make the
+                         // denominator vanish: the shift is kept to at most doubling kappa.
+                         const Real stretch =
+                             std::max(Real(0.5), Real(1) + curvature[i] * depth[i] / Real(Dim - 1));
+                         curvature[i] /= stretch;
+                         return Real(0);
+                     });
+    }
+
+    // The fluid particles that are not a curvature source but carry a force (those with a
+    // normal; with `extendCurvature yes;` all) take the mean curvature of their neighbours that
+    // are, sum_j V_j |F_ij| kappa_j / sum_j V_j |F_ij| (0 with none in reach). The sources:
+    // the particles with a normal, or the surface layer's with `curvature interface;`.
+    void extendCurvatures(const ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Real* volume) {
+        const std::uint8_t* isFluid = particles.isFluid.data();
+        const std::uint8_t* source = curvatureSource.data();
+        using Sums = Eigen::Matrix<Real, 2, 1>;
+        const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
+            Sums toI = Sums::Zero(), toJ = Sums::Zero();
+            if (isFluid[i] && isFluid[j]) {
+                if (source[j]) toI = Sums(-volume[j] * F * curvature[j], -volume[j] * F);
+                if (source[i]) toJ = Sums(-volume[i] * F * curvature[i], -volume[i] * F);
+            }
+            return PairTerms<Sums>{toI, toJ};
+        };
+        const auto takes = [&](std::size_t i) {
+            return isFluid[i] && !source[i] && (hasNormal[i] || extendCurvature);
+        };
+        sumOverPairs(neighbours, Sums::Zero().eval(), takes, pair, [&](std::size_t i, const Sums& sums) {
+            if (takes(i)) curvature[i] = sums[1] > Real(0) ? sums[0] / sums[1] : Real(0);
+            return Real(0);
+        });
     }
 
     Real sigma, minimumGradient;
     bool correctedColourGradient = false;
+    // `curvature interface;`: the flat interface's colour profile and the kernel W(r) for c_i.
+    std::optional<FlatInterfaceColour<Dim>> interfaceColour;
+    std::function<Real(Real)> kernelValue;
+    Real surfaceLayerColour = 0;   // interfaceColour->colour(h / 2)
+    bool extendCurvature = false;  // `extendCurvature yes;`
+    std::vector<Real> depth;       // d_i of the surface layer (interface curvature)
+    std::vector<std::uint8_t> curvatureSource;  // whose curvature the others take (the options)
     std::vector<Eigen::Matrix<Real, Dim, Dim>> colourCorrection;  // its L_i
     // Applied to grad c, the unit normals and hasNormal after they are computed, before the
     // curvature: the walls' contact-angle condition (sph/WallContactAngle.hpp); empty: none.
