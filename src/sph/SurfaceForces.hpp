@@ -76,8 +76,8 @@ public:
                            "(Bonet & Lok 1999)";
                 if (settings.interfaceCurvature) {
                     csf.useInterfaceCurvature(kernel);
-                    how << "; curvature moved out to the interface by the depth of the surface layer's kernel "
-                           "sums in a flat interface's colour, taken by the deeper particles";
+                    how << "; curvature moved out to the interface by the depth that each kernel sum has in a "
+                           "flat interface's colour (to h at most)";
                 }
                 csf.extendCurvature = settings.extendCurvature;
                 if (settings.extendCurvature)

@@ -277,9 +277,8 @@ struct PairwiseCohesion {
 //    the particle's depth d_i below it, kappa_I = kappa_i / (1 + kappa_i d_i / (Dim - 1))
 //    (parallel surfaces of a sphere or circle), with d_i the depth at which a flat
 //    interface's colour equals i's kernel sum c_i = sum_j V_j W_ij
-//    (sph/FlatInterfaceColour.hpp), leaves an error of second order. c_i measures d_i only
-//    in the surface layer (d below about h/2); the deeper particles with a normal take the
-//    layer's curvature, as the extension below gives it.
+//    (sph/FlatInterfaceColour.hpp), leaves an error of second order. c_i resolves d_i to
+//    about h; deeper particles are taken at h.
 //  - extended curvature (`extendCurvature yes;`): a particle whose colour gradient is below
 //    the normal threshold has no normal and so, above, no force, although its grad c is part
 //    of the layer's colour (2-5% of it at R/dx 10-40, independent of dx: session 8's
@@ -333,11 +332,8 @@ struct ContinuumSurfaceForce {
                              hasNormal[i] && normalisation > Real(0) ? -(Dim - 1) * divergence / normalisation : Real(0);
                          return Real(0);
                      });
-        if (interfaceColour || extendCurvature) {
-            curvatureSource = hasNormal;
-            if (interfaceColour) moveCurvaturesToTheInterface(particles, neighbours, volume);
-            extendCurvatures(particles, neighbours, volume);
-        }
+        if (interfaceColour) moveCurvaturesToTheInterface(particles, neighbours, volume);
+        if (extendCurvature) extendCurvatures(particles, neighbours, volume);
     }
 
     // `curvature interface;` with this kernel.
@@ -345,7 +341,7 @@ struct ContinuumSurfaceForce {
     void useInterfaceCurvature(const Kernel& kernel) {
         interfaceColour.emplace(kernel);
         kernelValue = [kernel](Real r) { return kernel.value(r); };
-        surfaceLayerColour = interfaceColour->colour(kernel.h / 2);
+        deepestDepth = kernel.h;
     }
 
     Vector forceOn(const ParticleSet<Dim>& p, std::size_t i, const NeighbourList::Neighbours&) const {
@@ -353,13 +349,12 @@ struct ContinuumSurfaceForce {
         return (Real(2) * sigma * curvature[i] * p.mass[i] / p.density[i]) * gradient[i];
     }
 
-    // `curvature interface;`: kappa_i / (1 + kappa_i d_i / (Dim - 1)) for the particles of the
-    // surface layer, those with a normal whose kernel sum c_i = V_i W(0) + sum_j V_j W_ij
-    // (fluid j) is at most the flat profile's colour at h/2, with d_i = interfaceColour->depth(c_i).
-    // Deeper in, the profile flattens towards 1 (at h = 1.3 dx: c = 0.76 at 0.5 dx, 0.987 at
-    // 1.5 dx) and the particles' sums scatter about it by a percent (a lattice's bulk sum is
-    // 1.0105): d_i is lost there, and the deeper particles with a normal take the surface
-    // layer's curvature instead, as extendCurvatures gives it.
+    // `curvature interface;`: kappa_i / (1 + kappa_i d_i / (Dim - 1)) for the particles with a
+    // normal, d_i = min(interfaceColour->depth(c_i), h), c_i = V_i W(0) + sum_j V_j W_ij
+    // (fluid j). Past h the flat profile is nearly flat (at h = 1.3 dx: c = 0.762 at 0.5 dx,
+    // 0.925 at 1 dx, 0.987 at 1.5 dx) while the particles' sums scatter about it by a percent
+    // (a lattice's bulk sum is 1.0105, which would read as the support radius): the depth is
+    // not resolved there and is taken as h.
     void moveCurvaturesToTheInterface(const ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                                       const Real* volume) {
         const std::uint8_t* isFluid = particles.isFluid.data();
@@ -374,10 +369,7 @@ struct ContinuumSurfaceForce {
         sumOverPairs(neighbours, Real(0), [&](std::size_t i) { return hasNormal[i] != 0; }, pair,
                      [&](std::size_t i, Real sum) {
                          if (!hasNormal[i]) return Real(0);
-                         const Real colour = sum + volume[i] * self;
-                         curvatureSource[i] = colour <= surfaceLayerColour ? 1 : 0;
-                         if (!curvatureSource[i]) return Real(0);
-                         depth[i] = interfaceColour->depth(colour);
+                         depth[i] = std::min(interfaceColour->depth(sum + volume[i] * self), deepestDepth);
                          // A particle outside a small drop's interface (d_i < 0) could make the
                          // denominator vanish: the shift is kept to at most doubling kappa.
                          const Real stretch =
@@ -387,25 +379,21 @@ struct ContinuumSurfaceForce {
                      });
     }
 
-    // The fluid particles that are not a curvature source but carry a force (those with a
-    // normal; with `extendCurvature yes;` all) take the mean curvature of their neighbours that
-    // are, sum_j V_j |F_ij| kappa_j / sum_j V_j |F_ij| (0 with none in reach). The sources:
-    // the particles with a normal, or the surface layer's with `curvature interface;`.
+    // `extendCurvature yes;`: the fluid particles without a normal take the mean curvature of
+    // their neighbours that have one, sum_j V_j |F_ij| kappa_j / sum_j V_j |F_ij| (0 with
+    // none in reach).
     void extendCurvatures(const ParticleSet<Dim>& particles, const NeighbourList& neighbours, const Real* volume) {
         const std::uint8_t* isFluid = particles.isFluid.data();
-        const std::uint8_t* source = curvatureSource.data();
         using Sums = Eigen::Matrix<Real, 2, 1>;
         const auto pair = [&](std::size_t i, std::uint32_t j, Real F) {
             Sums toI = Sums::Zero(), toJ = Sums::Zero();
             if (isFluid[i] && isFluid[j]) {
-                if (source[j]) toI = Sums(-volume[j] * F * curvature[j], -volume[j] * F);
-                if (source[i]) toJ = Sums(-volume[i] * F * curvature[i], -volume[i] * F);
+                if (hasNormal[j]) toI = Sums(-volume[j] * F * curvature[j], -volume[j] * F);
+                if (hasNormal[i]) toJ = Sums(-volume[i] * F * curvature[i], -volume[i] * F);
             }
             return PairTerms<Sums>{toI, toJ};
         };
-        const auto takes = [&](std::size_t i) {
-            return isFluid[i] && !source[i] && (hasNormal[i] || extendCurvature);
-        };
+        const auto takes = [&](std::size_t i) { return isFluid[i] && !hasNormal[i]; };
         sumOverPairs(neighbours, Sums::Zero().eval(), takes, pair, [&](std::size_t i, const Sums& sums) {
             if (takes(i)) curvature[i] = sums[1] > Real(0) ? sums[0] / sums[1] : Real(0);
             return Real(0);
@@ -417,10 +405,9 @@ struct ContinuumSurfaceForce {
     // `curvature interface;`: the flat interface's colour profile and the kernel W(r) for c_i.
     std::optional<FlatInterfaceColour<Dim>> interfaceColour;
     std::function<Real(Real)> kernelValue;
-    Real surfaceLayerColour = 0;   // interfaceColour->colour(h / 2)
+    Real deepestDepth = 0;         // h: the deepest d_i that c_i resolves
     bool extendCurvature = false;  // `extendCurvature yes;`
-    std::vector<Real> depth;       // d_i of the surface layer (interface curvature)
-    std::vector<std::uint8_t> curvatureSource;  // whose curvature the others take (the options)
+    std::vector<Real> depth;       // d_i of the particles with a normal (interface curvature)
     std::vector<Eigen::Matrix<Real, Dim, Dim>> colourCorrection;  // its L_i
     // Applied to grad c, the unit normals and hasNormal after they are computed, before the
     // curvature: the walls' contact-angle condition (sph/WallContactAngle.hpp); empty: none.

@@ -58,8 +58,8 @@ TEST(FlatInterfaceColour, ProfilesOfTheKernels) {
 // A flat lattice surface (block 40 x 20 of spacing dx, its top at y = 20 dx): the kernel sum
 // of the top row, read through the profile, gives its depth dx/2 to 0.1 dx (measured
 // 0.574 dx: the lattice's sums are not the continuum's integral, its bulk sum is 1.0105).
-// The second and third rows' sums (1.0055, 1.0105) are past the surface layer's colour, the
-// profile at h/2, where the depth is not read (ContinuumSurfaceForce).
+// The second and third rows' sums (1.0055, 1.0105) read as h or deeper, where the profile is
+// flat and csf takes the depth as h (ContinuumSurfaceForce).
 TEST(FlatInterfaceColour, DepthsOfAFlatLatticeSurface) {
     const double dx = 0.01;
     test::ParticleScene2D scene(dx, 1000);
@@ -67,7 +67,6 @@ TEST(FlatInterfaceColour, DepthsOfAFlatLatticeSurface) {
         for (int j = 0; j < 20; ++j) scene.add(Vector((i + 0.5) * dx, (j + 0.5) * dx), true);
     scene.search();
     const FlatInterfaceColour<2> profile(scene.kernel);
-    const double surfaceLayer = profile.colour(scene.kernel.h / 2);
     int rows = 0;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector x = scene.particles.position[i];
@@ -77,12 +76,10 @@ TEST(FlatInterfaceColour, DepthsOfAFlatLatticeSurface) {
         for (std::uint32_t k = 0; k < list.count; ++k)
             sum += dx * dx * scene.kernel.value((x - scene.particles.position[list.index[k]]).norm());
         const double depth = 20 * dx - x.y();
-        if (depth < dx) {
-            EXPECT_LE(sum, surfaceLayer);
+        if (depth < dx)
             EXPECT_NEAR(profile.depth(sum), depth, 0.1 * dx);
-        } else {
-            EXPECT_GT(sum, surfaceLayer) << "depth " << depth / dx << " dx";
-        }
+        else
+            EXPECT_GE(profile.depth(sum), scene.kernel.h) << "depth " << depth / dx << " dx";
         ++rows;
     }
     EXPECT_EQ(rows, 3);
