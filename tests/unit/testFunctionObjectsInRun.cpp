@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -129,10 +130,19 @@ TEST(FunctionObjectsInRun, SurfaceFrontWritesOneLinePerExecution) {
     ASSERT_GT(steps, 100);
     EXPECT_EQ(static_cast<long>(front.lines.size()), 1 + steps / 10) << steps << " steps";
 
-    // The start: the water column's cells span x in [0, 0.1] exactly.
+    // The start: the water column's cells span x in [0, 0.1] exactly, from the outermost
+    // particles' centres 0.005 and 0.095 as the run holds them (rounded to Real once: in float
+    // 0.095 is 0.095 - 1.2e-9; the same in double).
+    // The .dat file has 10 significant digits: exact for 0.1 and 0, not for the float values.
+    constexpr double halfSpacing = 0.005;
+    const auto asWritten = [](double value) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.10g", value);
+        return std::stod(text);
+    };
     EXPECT_EQ(front.lines.front().time, 0.0);
-    EXPECT_NEAR(front.lines.front().front, 0.1, 1e-12);
-    EXPECT_NEAR(front.lines.front().back, 0.0, 1e-12);
+    EXPECT_NEAR(front.lines.front().front, asWritten(double(Real(0.1 - halfSpacing)) + halfSpacing), 1e-12);
+    EXPECT_NEAR(front.lines.front().back, asWritten(double(Real(halfSpacing)) - halfSpacing), 1e-12);
     for (std::size_t k = 0; k < front.lines.size(); ++k) {
         EXPECT_EQ(front.lines[k].count, 200) << "line " << k;
         if (k > 0) {
@@ -156,7 +166,10 @@ TEST(FunctionObjectsInRun, SurfaceFrontAtWriteTimesMatchesTheTimeDirectories) {
     ASSERT_EQ(front.lines.size(), times.size()) << "the start state and each write";
     const Domain domain = readDomainFile(damBreak.dir() / "constant" / "domain");
     for (std::size_t k = 0; k < times.size(); ++k) {
-        const Snapshot state = readTimeDirectory(times[k].path, domain);
+        Snapshot state = readTimeDirectory(times[k].path, domain);
+        // As the run held it: the start as written (double) rounded to Real once, as the
+        // later times are written (a no-op in double).
+        for (Eigen::Vector3d& x : state.position) x = toDouble(toReal(x));
         const auto expected = SurfaceFront::measure(state, {1, 0, 0}, {});
         // The .dat file has 10 significant digits.
         EXPECT_NEAR(front.lines[k].time, times[k].time, 1e-10) << times[k].name;

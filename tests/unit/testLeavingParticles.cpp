@@ -14,6 +14,7 @@
 
 #include "fields/TimeDirectory.hpp"
 #include "sph/CaseState.hpp"
+#include "support/RoundOff.hpp"
 #include "support/TemporaryCase.hpp"
 
 #include <gtest/gtest.h>
@@ -72,7 +73,9 @@ TEST(LeavingParticles, AreRemovedAsTheyFallOutOfTheDomain) {
     const Snapshot initial = readTimeDirectory(fallCase.dir() / "0", domain);
     ASSERT_EQ(initial.size(), 100u);
     std::map<std::int32_t, Eigen::Vector3d> start;
-    for (std::size_t i = 0; i < initial.size(); ++i) start[initial.id[i]] = initial.position[i];
+    // The start as the solver holds it, rounded to Real once (the same in double): in float
+    // 0.005 m is 0.005 - 1.1e-10.
+    for (std::size_t i = 0; i < initial.size(); ++i) start[initial.id[i]] = toDouble(toReal(initial.position[i]));
     std::size_t checked = 0;
     for (const auto& time : findTimeDirectories(fallCase.dir())) {
         const Snapshot state = readTimeDirectory(time.path, domain);
@@ -84,8 +87,12 @@ TEST(LeavingParticles, AreRemovedAsTheyFallOutOfTheDomain) {
             const Eigen::Vector3d x0 = start.at(state.id[i]);
             EXPECT_GE(x0.y() - drop, bottom)
                 << "id " << state.id[i] << " should be gone at t = " << state.time;
-            EXPECT_NEAR(state.position[i].y(), x0.y() - drop, 1e-9) << "id " << state.id[i];
-            EXPECT_NEAR(state.position[i].x(), x0.x(), 1e-12);
+            const Eigen::Vector3d x = toDouble(toReal(state.position[i]));  // 0 is as written
+            // Float: each of the run's 786 steps rounds y (half an ulp, 3.7e-9 m, at 0.1 m),
+            // and the rounding of a slowly falling y is biased: measured 1.8e-7 m at most; the
+            // floor is 8 ulps of 1 m (9.5e-7 m), a third of the 786 half-ulps (2.9e-6 m).
+            EXPECT_NEAR(x.y(), x0.y() - drop, test::roundOffFloor(1e-9, 8)) << "id " << state.id[i];
+            EXPECT_NEAR(x.x(), x0.x(), 1e-12);
         }
         ++checked;
     }

@@ -5,6 +5,7 @@
 #include "particles/HydrostaticInitialisation.hpp"
 #include "particles/ParticleGenerator.hpp"
 #include "sph/EquationOfState.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +74,11 @@ TEST(Hydrostatic, PressureIsRhoGDepthInTheTank) {
     for (const Probe& probe : probes) {
         const std::size_t p = particleAt(particles, probe.x);
         EXPECT_NEAR(state.pressure[p], probe.pressure, 1e-9) << probe.x.transpose();
-        EXPECT_NEAR(taitPressure(state.density[p], tait), probe.pressure, 1e-6)
+        // The density is Real: in float its rounding (half an ulp, 3e-5 kg/m^3 at 1015) times
+        // dp/drho = c0^2 (rho / rho0)^6 < 1.5 c0^2 is up to 0.013 Pa (measured 0.021 Pa): the
+        // floor is 2 ulps of 1.5 rho0 c0^2 (0.14 Pa), as in testEquationOfState.
+        EXPECT_NEAR(taitPressure(state.density[p], tait), probe.pressure,
+                    test::roundOffFloor(1e-6, 2 * 1.5 * rho0 * 20 * 20))
             << probe.x.transpose();
     }
     const std::size_t above = particleAt(particles, {-0.025, 0.975, 0});
@@ -98,7 +103,9 @@ TEST(Hydrostatic, LinearAndIdealGasLawsCountTheDepthFromTheirPressureAtRho0) {
         const std::size_t bottom = particleAt(particles, {0.025, 0.025, 0});
         const double depth = 0.5 - 0.025;
         EXPECT_NEAR(state.pressure[bottom], background + rho0 * g * depth, 1e-9 * (1 + background));
-        EXPECT_NEAR(state.density[bottom], rho0 + rho0 * g * depth / (c0 * c0), 1e-10 * rho0) << toString(model);
+        // Float: the density's rounding, 2 ulps of rho0 (measured 0.36 ulp).
+        EXPECT_NEAR(state.density[bottom], rho0 + rho0 * g * depth / (c0 * c0),
+                    test::roundOffFloor(1e-10, 2) * rho0) << toString(model);
         const std::size_t above = particleAt(particles, {-0.025, 0.975, 0});  // wall above the surface
         EXPECT_NEAR(state.density[above], rho0, 1e-12 * rho0) << toString(model);
         EXPECT_NEAR(state.pressure[above], background, 1e-12 * (1 + background));

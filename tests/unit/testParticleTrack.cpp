@@ -13,6 +13,7 @@
 #include "post/ParticleTrack.hpp"
 #include "sph/CaseState.hpp"
 #include "support/PostScene.hpp"
+#include "support/RoundOff.hpp"
 #include "support/TemporaryCase.hpp"
 
 #include <gtest/gtest.h>
@@ -214,8 +215,8 @@ void expectFreeFallRows(const test::DatTable& table, const Snapshot& initial,
     ASSERT_EQ(table.columns.size(), 1u + 3 * 6);
     std::vector<Eigen::Vector3d> start(initial.size());
     for (std::size_t i = 0; i < initial.size(); ++i)
-        start[static_cast<std::size_t>(initial.id[i])] = initial.position[i];
-    double largest = 0;
+        start[static_cast<std::size_t>(initial.id[i])] = toDouble(toReal(initial.position[i]));  // as held in Real
+    double largest = 0, largestSpeedError = 0;
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
         const double t = table.at(r, "time");
         for (std::size_t c = 1; c < table.columns.size(); c += 6) {
@@ -224,14 +225,21 @@ void expectFreeFallRows(const test::DatTable& table, const Snapshot& initial,
             const Eigen::Vector3d expected = start[id] + vec(0, -0.5 * 9.81 * t * t);
             const double error =
                 std::hypot(table.rows[r][c] - expected.x(), table.rows[r][c + 1] - expected.y());
-            EXPECT_LE(error, 1e-9) << "id " << id << " at t = " << t;
-            EXPECT_NEAR(table.rows[r][c + 3], -9.81 * t, 1e-9)
+            // Float: the start rounded to Real once (above), then each step rounds the
+            // positions (half an ulp, 3.7e-9 m, at 0.1 m), a bias over the fall's steps:
+            // the floor is 8 ulps of 1 m (9.5e-7 m), as in testLeavingParticles.
+            EXPECT_LE(error, test::roundOffFloor(1e-9, 8)) << "id " << id << " at t = " << t;
+            // The velocity likewise: each of the 388 steps rounds U (half an ulp, 1.5e-8 m/s,
+            // at 0.5 m/s; 5.8e-6 m/s in all), measured 1.6e-6 m/s in float: 32 ulps of 1 m/s
+            // (3.8e-6 m/s). Positions: measured 3.0e-8 m.
+            EXPECT_NEAR(table.rows[r][c + 3], -9.81 * t, test::roundOffFloor(1e-9, 32))
                 << "U_y of id " << id << " at t = " << t;
             largest = std::max(largest, error);
+            largestSpeedError = std::max(largestSpeedError, std::abs(table.rows[r][c + 3] + 9.81 * t));
         }
     }
     std::cout << "[ measured ] largest |x - x_analytic| of the tracked particles: " << largest
-              << " m over " << table.rows.size() << " rows\n";
+              << " m, of U_y: " << largestSpeedError << " m/s, over " << table.rows.size() << " rows\n";
 }
 
 TEST(ParticleTrack, AFreelyFallingBlockInTheRunAndThroughMeniscusPost) {

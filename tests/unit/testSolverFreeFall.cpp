@@ -10,6 +10,7 @@
 #include "fields/TimeDirectory.hpp"
 #include "particles/Domain.hpp"
 #include "sph/CaseState.hpp"
+#include "support/RoundOff.hpp"
 #include "support/TemporaryCase.hpp"
 
 #include <gtest/gtest.h>
@@ -38,6 +39,17 @@ struct CentreOfMass {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     double mass = 0;
 };
+
+// The state as the solver holds it: the written initial state (double) rounded to Real once
+// (core/Real.hpp; the same state in the double build). The free fall is measured from it,
+// so that a float run is not charged with the rounding of its start (0.1 kg is 0.1 + 1.5e-9
+// in float, 0.005 m is 0.005 - 1.1e-10).
+Snapshot asHeldInReal(Snapshot state) {
+    for (auto* field : {&state.position, &state.velocity})
+        for (Eigen::Vector3d& v : *field) v = toDouble(toReal(v));
+    for (double& m : state.mass) m = double(Real(m));
+    return state;
+}
 
 CentreOfMass centreOfMass(const Snapshot& state) {
     CentreOfMass centre;
@@ -114,11 +126,16 @@ void expectFreeFall(int dimensions, std::size_t expectedParticles) {
     const Domain domain = readDomainFile(fallCase.dir() / "constant" / "domain");
     const Snapshot initial = readTimeDirectory(fallCase.dir() / "0", domain);
     ASSERT_EQ(initial.size(), expectedParticles);
-    const CentreOfMass start = centreOfMass(initial);
+    const CentreOfMass start = centreOfMass(asHeldInReal(initial));
     const Eigen::Vector3d g = dimensions == 2 ? Eigen::Vector3d(0, -9.81, 0) : Eigen::Vector3d(0, 0, -9.81);
 
     const auto times = findTimeDirectories(fallCase.dir());
     ASSERT_EQ(times.size(), 5u) << "0 and the four write times";
+    // Float: each step rounds the positions, and early in the fall (t = 0.025 s, a shift of
+    // 3 mm) their round-off is above 1e-6 of the shift: the floor is 2 ulps of the block's
+    // size (2.4e-8 m in 2D; measured 3.4e-9 m). None in double.
+    const double blockSize = dimensions == 2 ? 0.1 : 0.05;
+    const double positionRoundOff = test::realIsFloat ? 2 * test::realEpsilon * blockSize : 0.0;
     double largestInternalSpeed = 0;
     for (const auto& time : times) {
         if (time.time == 0) continue;
@@ -133,7 +150,7 @@ void expectFreeFall(int dimensions, std::size_t expectedParticles) {
         const Eigen::Vector3d expectedVelocity = g * t;
         const double shiftError = (centre.position - start.position - expectedShift).norm();
         const double velocityError = (centre.velocity - expectedVelocity).norm();
-        EXPECT_LE(shiftError, 1e-6 * expectedShift.norm())
+        EXPECT_LE(shiftError, std::max(1e-6 * expectedShift.norm(), positionRoundOff))
             << "t = " << t << ": centre of mass moved by " << (centre.position - start.position).transpose()
             << ", free fall gives " << expectedShift.transpose();
         EXPECT_LE(velocityError, 1e-6 * expectedVelocity.norm())

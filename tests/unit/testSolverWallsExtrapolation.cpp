@@ -11,9 +11,11 @@
 #include "sph/Kernels.hpp"
 
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -78,10 +80,14 @@ TEST(SolverWallsExtrapolation, ContinuesALinearHydrostaticFieldExactly) {
             continue;
         }
         const double expected = rho0 * g * (depth - y);
-        EXPECT_NEAR(p.pressure[w], expected, 1e-10 * expected)
+        // Float: the Shepard sums' round-off, 8 ulps of p (measured 1 ulp).
+        EXPECT_NEAR(p.pressure[w], expected, test::roundOffFloor(1e-10, 8) * expected)
             << "wall particle at " << p.position[w].transpose();
-        // rho_w from the inverted equation of state: p(rho_w) = p_w.
-        EXPECT_NEAR(eos.pressure(p.density[w]), p.pressure[w], 1e-9 * expected);
+        // rho_w from the inverted equation of state: p(rho_w) = p_w. Float: rho_w's rounding
+        // (and the inversion's) times dp/drho = c0^2 (rho / rho0)^6 < 1.5 c0^2: 4 ulps of
+        // 1.5 rho0 c0^2 (0.70 Pa; measured 0.18 Pa, 2.3 ulps of rho_w). None in double.
+        const double densityRoundOff = test::realIsFloat ? 4 * test::realEpsilon * 1.5 * rho0 * eos.c0 * eos.c0 : 0.0;
+        EXPECT_NEAR(eos.pressure(p.density[w]), p.pressure[w], std::max(1e-9 * expected, densityRoundOff));
         EXPECT_GT(p.density[w], rho0);
         ++checked;
     }
@@ -113,7 +119,7 @@ TEST(SolverWallsExtrapolation, AWallAboveTheSurfaceIsClampedAtZeroPressure) {
     extrapolateWallPressure(p, scene.neighbours, scene.kernel, eos, Vector(0, 0));
     for (std::size_t w = 0; w < p.size(); ++w)
         if (!p.isFluid[w]) {
-            EXPECT_NEAR(p.pressure[w], 50.0, 1e-12);
+            EXPECT_NEAR(p.pressure[w], 50.0, test::roundOffFloor(1e-12, 8 * 50));  // float: 8 ulps of 50 Pa (measured 2)
         }
 }
 
@@ -163,7 +169,8 @@ TEST(SolverWallsExtrapolation, FluidInsideAWallCellIsReported) {
     scene.search();
     const WallCrossings crossings = fluidInsideWalls(scene.particles, scene.neighbours, dx);
     EXPECT_EQ(crossings.count, 1u);
-    EXPECT_NEAR(scene.particles.position[crossings.first].y(), -0.1 * dx, 1e-12);
+    // The position as the scene holds it, rounded to Real once (exact in both builds).
+    EXPECT_NEAR(scene.particles.position[crossings.first].y(), Real(-0.1 * dx), 1e-12);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "sph/SurfaceSettings.hpp"
 #include "sph/SurfaceStress.hpp"
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -64,20 +65,34 @@ TEST(SurfaceEnergy, ForceIsMinusTheGradientOfTheEnergy) {
     test::ParticleScene2D scene = randomCloud(6, 0.01);
     EnergyModel model(sigma, scene.kernel);
     const std::vector<Vector> F = forces(scene, model);
-    const double step = 1e-6 * scene.spacing;
+    // In double: the second-order central difference at 1e-6 dx, to 1e-6 of the largest
+    // force. In float a step of 1e-6 dx is 3 ulps of the positions and the energy's round-off
+    // (eps E = 4.6e-9 J/m) over the step is larger than the forces: the float check takes the
+    // fourth-order difference at 0.02 dx (its truncation, (0.02 dx / h)^4, below 1e-6) and
+    // the energy's round-off over that step as its floor, eps E / (step largest) = 740 ulps
+    // of the largest force: 2048 ulps (2.4e-4). Measured in float: 2.0e-3, a float defect of
+    // the model (its W'' by a central difference at 1e-5 h keeps 2 of float's 7 digits,
+    // benchmarks/results/singlePrecision.md, session 11), and 6.4e-5 with that step at
+    // eps^(1/3) h.
+    const double step = (test::realIsFloat ? 0.02 : 1e-6) * scene.spacing;
     double largest = 0;
     for (const Vector& f : F) largest = std::max(largest, double(f.norm()));
     // A surface particle, one half-way in and the centre's; both axes (central differences).
     for (const std::size_t i : {std::size_t{0}, F.size() / 4, F.size() / 2}) {
         for (int axis = 0; axis < 2; ++axis) {
             const Vector start = scene.particles.position[i];
-            scene.particles.position[i][axis] = start[axis] + step;
-            const double plus = surfaceEnergy(scene);
-            scene.particles.position[i][axis] = start[axis] - step;
-            const double minus = surfaceEnergy(scene);
-            scene.particles.position[i] = start;
-            const double gradient = (plus - minus) / (2 * step);
-            EXPECT_NEAR(F[i][axis], -gradient, 1e-6 * largest)
+            const auto energyAt = [&](double shift) {
+                scene.particles.position[i][axis] = start[axis] + shift;
+                const double energy = surfaceEnergy(scene);
+                scene.particles.position[i] = start;
+                return energy;
+            };
+            const double plus = energyAt(step), minus = energyAt(-step);
+            const double gradient =
+                test::realIsFloat
+                    ? (-energyAt(2 * step) + 8 * plus - 8 * minus + energyAt(-2 * step)) / (12 * step)
+                    : (plus - minus) / (2 * step);
+            EXPECT_NEAR(F[i][axis], -gradient, test::roundOffFloor(1e-6, 2048) * largest)
                 << "particle " << i << " axis " << axis;
         }
     }
@@ -96,7 +111,9 @@ TEST(SurfaceEnergy, ForcesOfARandomCloudSumToZero) {
             magnitude += f.norm();
         }
         EXPECT_GT(magnitude, 0);
-        EXPECT_LT(sum.norm(), 1e-13 * magnitude);
+        // Round-off of the pair terms' sum: 4 ulps of the magnitude in float (measured 0.07
+        // and 0.33 ulp, surfaceEnergy and surfaceStress).
+        EXPECT_LT(sum.norm(), test::roundOffFloor(1e-13, 4) * magnitude);
     }
 }
 

@@ -24,6 +24,7 @@ namespace meniscus {
 namespace {
 
 using Vector = RealVector<2>;
+using Matrix = Eigen::Matrix<Real, 2, 2>;  // kernelGradientCorrections' L_i
 constexpr double pi = std::numbers::pi;
 
 // int_0^support r^power f(r) dr, Simpson over 4000 intervals (kinks at support/2 on a node).
@@ -270,7 +271,7 @@ TEST(ContinuumSurfaceForce, TheCorrectedColourGradientAddsUpToTheContinuumJumpAc
     // (L_i + L_j) / 2 both are exact.
     const double dx = 0.01;
     test::ParticleScene2D scene = block(40, 20, dx);
-    std::vector<Eigen::Matrix2d> correction;
+    std::vector<Matrix> correction;
     kernelGradientCorrections(scene.particles, scene.neighbours, correction);
     const double bulkMoment = 1 / correction[20 * 20 + 10](1, 1);  // the particle at (20.5, 10.5) dx
     ASSERT_NEAR(bulkMoment, 0.974, 0.001);
@@ -295,7 +296,7 @@ TEST(ContinuumSurfaceForce, TheCorrectedColourGradientStaysAntisymmetric) {
         if (storage == PairStorage::once)
             scene.neighbours.build(scene.cells, scene.particles.position, scene.kernel.support(),
                                    scene.particles.isFluid.data(), gradientWeight(scene.kernel), 0, PairStorage::once);
-        std::vector<Eigen::Matrix2d> correction;
+        std::vector<Matrix> correction;
         kernelGradientCorrections(scene.particles, scene.neighbours, correction);
         std::vector<Vector> gradient;
         colourGradients(scene.particles, scene.neighbours, gradient, correction.data());
@@ -307,7 +308,7 @@ TEST(ContinuumSurfaceForce, TheCorrectedColourGradientStaysAntisymmetric) {
             const double volume = scene.particles.mass[i] / scene.particles.density[i];
             sum += volume * gradient[i];
             magnitude += volume * gradient[i].norm();
-            changed = std::max(changed, (gradient[i] - plain[i]).norm() / plain[i].norm());
+            changed = std::max(changed, double((gradient[i] - plain[i]).norm() / plain[i].norm()));
         }
         EXPECT_LT(sum.norm(), 1e-12 * magnitude);
         EXPECT_GT(changed, 0.01);  // the correction does act on the disordered disc

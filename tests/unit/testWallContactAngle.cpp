@@ -28,6 +28,14 @@ namespace {
 using Vector = RealVector<2>;
 constexpr double degree = std::numbers::pi / 180.0;
 const double none = std::numeric_limits<double>::quiet_NaN();
+// The angle reaches the condition as Real radians: in float, theta * degree is rounded (pi/2
+// by 4.4e-8 rad, 2.5e-6 degree) and the normal makes the rounded angle with the wall
+// (measured in float: 1.8e-6 to 3.9e-6 degree at 30 ... 150). Its floor is one ulp of
+// 180 degrees (2.1e-5 degree); in double the tolerance is 1e-9 degree.
+constexpr double angleTolerance = test::roundOffFloor(1e-9, 180);
+// A unit normal's components from that rounded angle (cos of the rounded pi/2 is 4.4e-8):
+// 2 ulps of 1 (measured in float: 0.37 ulp and 0.25 ulp).
+constexpr double unitTolerance = test::roundOffFloor(1e-12, 2);
 
 TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) {
     const Vector intoWall(0, -1);
@@ -37,9 +45,9 @@ TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) 
             const Vector own = Vector(side * 0.6, 0.8);
             Vector n;
             ASSERT_TRUE(contactAngleNormal<2>(intoWall, own, theta * degree, n));
-            EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+            EXPECT_NEAR(n.norm(), 1.0, unitTolerance);
             // The angle between n and the wall's normal (into the wall) is theta ...
-            EXPECT_NEAR(std::acos(std::clamp(double(n.dot(intoWall)), -1.0, 1.0)) / degree, theta, 1e-9);
+            EXPECT_NEAR(std::acos(std::clamp(double(n.dot(intoWall)), -1.0, 1.0)) / degree, theta, angleTolerance);
             // ... and its tangential part points along the own normal's (into the drop).
             if (theta > 0 && theta < 180) {
                 EXPECT_GT(n.x() * side, 0) << theta;
@@ -49,9 +57,9 @@ TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) 
     // theta = 90: the normal is the wall tangent; 30: mostly into the wall (a spread film).
     Vector n;
     ASSERT_TRUE(contactAngleNormal<2>(intoWall, Vector(-0.6, 0.8), 90 * degree, n));
-    EXPECT_NEAR((n - Vector(-1, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR((n - Vector(-1, 0)).norm(), 0, unitTolerance);
     ASSERT_TRUE(contactAngleNormal<2>(intoWall, Vector(-0.6, 0.8), 30 * degree, n));
-    EXPECT_NEAR((n - Vector(-0.5, -std::sqrt(3.0) / 2)).norm(), 0, 1e-12);
+    EXPECT_NEAR((n - Vector(-0.5, -std::sqrt(3.0) / 2)).norm(), 0, unitTolerance);
     // A normal along the wall's has no tangent: no correction.
     Vector untouched(7, 7);
     EXPECT_FALSE(contactAngleNormal<2>(intoWall, Vector(0, 1), 60 * degree, untouched));
@@ -60,7 +68,7 @@ TEST(ContactAngleNormal, MakesTheAngleWithTheWallOnTheSideOfTheFluidsOwnNormal) 
     RealVector<3> n3;
     ASSERT_TRUE(contactAngleNormal<3>(RealVector<3>(0, 0, -1), RealVector<3>(0.3, -0.4, 0.5),
                                       60 * degree, n3));
-    EXPECT_NEAR(n3.z(), -0.5, 1e-12);
+    EXPECT_NEAR(n3.z(), -0.5, unitTolerance);
     EXPECT_NEAR(n3.x() / n3.y(), 0.3 / -0.4, 1e-12);
 }
 
@@ -144,8 +152,8 @@ TEST(WallContactAngle, TheWettedWallIsNoSurfaceAndTheContactLineCarriesTheAngle)
         // the wall's (into the wall) and points into the fluid (x < 0) along the wall ...
         const Vector n = c.normal[block.corner];
         EXPECT_TRUE(c.has[block.corner]);
-        EXPECT_NEAR(n.norm(), 1.0, 1e-12);
-        EXPECT_NEAR(std::acos(std::clamp(double(n.dot(Vector(0, -1))), -1.0, 1.0)) / degree, theta, 1e-9);
+        EXPECT_NEAR(n.norm(), 1.0, unitTolerance);
+        EXPECT_NEAR(std::acos(std::clamp(double(n.dot(Vector(0, -1))), -1.0, 1.0)) / degree, theta, angleTolerance);
         EXPECT_LT(n.x(), 0);
         // ... while its grad c (the force's) is the colour's with the wall, not rotated:
         // into the fluid and the wall.
@@ -187,7 +195,9 @@ TEST(WallContactAngle, BlendsOverOneSmoothingLengthAboveTheFirstLayer) {
     BlockOnAWall block(dx);
     const double h = block.scene.kernel.h;
     const std::size_t second = block.corner + 1;  // i = -1, j = 1
-    ASSERT_NEAR(block.scene.particles.position[second].y(), 1.5 * dx, 1e-12);
+    // The scene rounds its positions to Real once (1.5 dx is not a float): compare with the
+    // rounded value, exact in both builds.
+    ASSERT_NEAR(block.scene.particles.position[second].y(), Real(1.5 * dx), 1e-12);
     const Colour own = fluidColour(block.scene, 0.1 / h);
     const Vector ownWithWall =
         colourWithWall(block.scene, second, own.gradient[second]).normalized();
@@ -197,7 +207,8 @@ TEST(WallContactAngle, BlendsOverOneSmoothingLengthAboveTheFirstLayer) {
     ASSERT_TRUE(contactAngleNormal<2>(Vector(0, -1), ownWithWall, theta * degree, angleNormal));
     const double f = dx / h;
     const Vector expected = (f * ownWithWall + (1 - f) * angleNormal).normalized();
-    EXPECT_NEAR((c.normal[second] - expected).norm(), 0, 1e-9);
+    // Float: the blend of two unit normals in Real, 2 ulps of 1 (measured 0.7 ulp).
+    EXPECT_NEAR((c.normal[second] - expected).norm(), 0, test::roundOffFloor(1e-9, 2));
     EXPECT_GT((c.normal[second] - ownWithWall).norm(), 0.1);  // a real correction
 }
 
