@@ -38,6 +38,8 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace meniscus {
@@ -131,12 +133,22 @@ struct SurfaceEnergyTension {
     Real weightOf(Real r) const { return r > Real(0) ? gradientWeight(kernel)(r) : Real(0); }
 
     // F' (r) = (W''(r) - F(r)) / r, W'' by a central difference of the kernel's derivative
-    // (step 1e-5 h: relative error about 1e-10, and the same value for i, j and j, i).
+    // (step 1e-5 h: relative error about 1e-10, and the same value for i, j and j, i). In
+    // float that step is 170 ulps of r and the difference keeps 2 of float's 7 digits
+    // (testSurfaceEnergy: the force 2e-3 of its largest value off minus the energy's
+    // gradient), so there the step is eps^(1/3) h, which balances truncation and round-off,
+    // over the step as rounded (benchmarks/results/singlePrecision.md, session 11).
     Real weightDerivative(Real r, Real F) const {
-        const Real step = Real(1e-5) * kernel.h;
-        const Real second =
-            (kernel.derivative(r + step) - kernel.derivative(r - step)) / (Real(2) * step);
-        return (second - F) / r;
+        if constexpr (std::is_same_v<Real, float>) {
+            const Real step = std::cbrt(std::numeric_limits<Real>::epsilon()) * kernel.h;
+            const Real above = r + step, below = r - step;
+            return ((kernel.derivative(above) - kernel.derivative(below)) / (above - below) - F) / r;
+        } else {
+            const Real step = Real(1e-5) * kernel.h;
+            const Real second =
+                (kernel.derivative(r + step) - kernel.derivative(r - step)) / (Real(2) * step);
+            return (second - F) / r;
+        }
     }
 
     // -2 sigma V_i sum_j V_j H_ij (n_i - n_j) + m_i sum_j m_j (Q_i / rho_i^2 + Q_j / rho_j^2)
