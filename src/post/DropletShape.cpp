@@ -1,5 +1,6 @@
 #include "post/DropletShape.hpp"
 
+#include "post/ColourLevelSurface.hpp"
 #include "post/FreeSurface.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -55,6 +56,11 @@ DropletMeasures measureDropletBulk(const Snapshot& snapshot, const std::vector<s
 DropletMeasures DropletShape::measure(const Snapshot& snapshot, const std::vector<std::size_t>& particles,
                                       const KernelFunction& kernel, double surfaceThreshold) {
     DropletMeasures result = measureDropletBulk(snapshot, particles);
+    if (!particles.empty()) {
+        const ColourLevelShape level = colourLevelShape(snapshot, particles, result.centroid);
+        result.colourLevelRadius = level.meanRadius;
+        result.colourLevelAsphericity = level.asphericity;
+    }
     const auto surface = freeSurfaceParticles(snapshot, kernel, particles, surfaceThreshold);
     result.surfaceCount = surface.size();
     if (surface.size() < 2) return result;
@@ -88,8 +94,11 @@ DropletShape::DropletShape(const std::string& name, const Dictionary& dict, cons
     if (dims == 3) columns.push_back("c");
     columns.push_back("asphericity");
     for (int d = 0; d < dims; ++d) columns.push_back(std::string("U_") + "xyz"[d]);
+    columns.insert(columns.end(), {"colourLevelRadius", "colourLevelAsphericity"});
     output_.emplace(datPath(), datHeader({"dropletShape: centroid, volume, equivalent radius, semi-axes "
-                                          "(largest first), asphericity, mean velocity"},
+                                          "(largest first), asphericity (kernel-sum surface particles), "
+                                          "mean velocity, mean radius and asphericity of the colour field's "
+                                          "1/2 level"},
                                          columns));
 }
 
@@ -103,6 +112,8 @@ void DropletShape::execute(const Snapshot& snapshot) {
     for (int d = 0; d < dims; ++d) row.push_back(m.semiAxes[d]);
     row.push_back(m.asphericity);
     for (int d = 0; d < dims; ++d) row.push_back(m.velocity[d]);
+    row.push_back(m.colourLevelRadius);
+    row.push_back(m.colourLevelAsphericity);
     output_->writeRow(row);
 }
 

@@ -11,7 +11,13 @@
 // and a^2/5 for an ellipsoid: a_k = 2 sqrt(lambda_k) in 2D, sqrt(5 lambda_k) in 3D, largest
 // first.
 // Asphericity: std/mean of |x_i - c| over the free-surface particles (FreeSurface.hpp):
-// 0 for a circle up to the lattice's roughness.
+// 0 for a circle up to the lattice's roughness. Its surface is the particles whose kernel sum
+// with the case's own h is below surfaceThreshold, several layers when h is wide (568 of the
+// 1,000 particles of a drop of R/dx 6.2 at h = 2 dx), so it reads 7-9% for a sphere cut
+// from a lattice at h = 2 dx: the layer's thickness, not the shape.
+// Colour-level radius and asphericity: the mean and std/mean of the radius at which the
+// drop's colour field crosses 1/2 along fixed rays from the centroid (ColourLevelSurface.hpp;
+// h_m = 1.3 dx whatever the case's h): 1.1% for that lattice sphere, and it falls with dx.
 //
 //   drop
 //   {
@@ -22,7 +28,9 @@
 //   }
 //
 // Writes postProcessing/<name>/<startTime>/<name>.dat:
-// time x y [z] volume radius a b [c] asphericity U_x U_y [U_z].
+// time x y [z] volume radius a b [c] asphericity U_x U_y [U_z] colourLevelRadius
+// colourLevelAsphericity (the last two appended in session 11, so older readers of the
+// columns by position still read the same ones).
 
 #include "post/DatFile.hpp"
 #include "post/FunctionObject.hpp"
@@ -38,7 +46,9 @@ struct DropletMeasures {
     double volume = 0;
     double radius = 0;
     Eigen::Vector3d semiAxes = Eigen::Vector3d::Zero();  // largest first; 2 in 2D
-    double asphericity = 0;
+    double asphericity = 0;             // over the kernel-sum surface particles
+    double colourLevelRadius = 0;       // the mean radius of the colour field's 1/2 level
+    double colourLevelAsphericity = 0;  // its std/mean over the rays
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     std::size_t count = 0;
     std::size_t surfaceCount = 0;

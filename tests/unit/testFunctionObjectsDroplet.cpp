@@ -125,11 +125,17 @@ TEST(DropletShape, FunctionObjectColumns) {
     list.executeAll(ellipsoid(3, 8 * dx, 6 * dx, 4 * dx));
     const auto table = test::readDat(postCase.dir() / "postProcessing/drop/0/drop.dat");
     EXPECT_EQ(table.columns, (std::vector<std::string>{"time", "x", "y", "z", "volume", "radius", "a", "b", "c",
-                                                       "asphericity", "U_x", "U_y", "U_z"}));
+                                                       "asphericity", "U_x", "U_y", "U_z", "colourLevelRadius",
+                                                       "colourLevelAsphericity"}));
     EXPECT_NEAR(table.at(0, "a"), 8 * dx, 0.15 * dx);
     EXPECT_NEAR(table.at(0, "b"), 6 * dx, 0.15 * dx);
     EXPECT_NEAR(table.at(0, "c"), 4 * dx, 0.15 * dx);
     EXPECT_NEAR(table.at(0, "radius"), std::cbrt(8 * 6 * 4) * dx, 0.1 * dx);
+    // The rays' mean radius lies between the smallest and largest semi-axis; an ellipsoid
+    // this far from round reads tens of percent (testColourLevelSurface has the exact checks).
+    EXPECT_GT(table.at(0, "colourLevelRadius"), 4 * dx);
+    EXPECT_LT(table.at(0, "colourLevelRadius"), 8 * dx);
+    EXPECT_GT(table.at(0, "colourLevelAsphericity"), 0.1);
 }
 
 // A disc of radius 20 dx at p = 80 Pa whose outer two layers carry a smeared surface
