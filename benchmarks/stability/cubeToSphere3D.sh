@@ -13,13 +13,17 @@
 #   energy     the kinetic energy at the end above 10% of its peak (not damped: bounded
 #              kinetic energy)
 #   density    a written density more than 5% from rho0 (the weakly compressible bound)
-#   aspherical asphericity (std/mean of the surface radius, validate) 3% or more
+#   aspherical asphericity 3% or more (validate's: the std/mean of the radius of the colour
+#              field's 1/2 level over 400 rays, src/post/ColourLevelSurface.hpp; the table
+#              also reports the kernel-sum asphericity, the measure before session 11)
 #   holds      none of these: a sphere, every particle in it, at rest
 # The first that applies is the verdict.
 #
 #   benchmarks/stability/cubeToSphere3D.sh [-resolutions "6 8 10"] [-sigmas "0.0182 0.0728 0.291"]
-#                                          [-models "csf akinci"] [-work DIR] [-out FILE]
-#                                          [-append] [-plotOnly]
+#                                          [-models "csf akinci"] [-hOverDx H] [-diffusion MODEL]
+#                                          [-work DIR] [-out FILE] [-append] [-plotOnly]
+# -hOverDx and -diffusion go to every run's Allrun (the tutorial's defaults, 1.3 and
+# molteniColagrossi, when left out).
 # -append keeps the rows of the earlier runs in DIR (rows.txt) and adds these to the table
 # (a finer spacing for one model, say); -plotOnly runs nothing and writes the table and the
 # map from DIR's rows.
@@ -32,17 +36,19 @@ set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 resolutions="6 8 10"; sigmas="0.0182 0.0728 0.291"; models="csf akinci"
 work=/tmp/meniscusStabilityCube; out="$here/benchmarks/results/stability/cubeToSphere3D.md"
-append=no; plotOnly=no
+append=no; plotOnly=no; hOverDx=""; diffusion=""
 while [ $# -gt 0 ]; do
     case "$1" in
         -resolutions) resolutions=$2; shift 2 ;;
         -sigmas) sigmas=$2; shift 2 ;;
         -models) models=$2; shift 2 ;;
+        -hOverDx) hOverDx=$2; shift 2 ;;
+        -diffusion) diffusion=$2; shift 2 ;;
         -work) work=$2; shift 2 ;;
         -out) out=$2; shift 2 ;;
         -append) append=yes; shift ;;
         -plotOnly) plotOnly=yes; shift ;;
-        *) echo "cubeToSphere3D.sh: unknown option '$1' (valid: -resolutions -sigmas -models -work -out -append -plotOnly)" >&2; exit 1 ;;
+        *) echo "cubeToSphere3D.sh: unknown option '$1' (valid: -resolutions -sigmas -models -hOverDx -diffusion -work -out -append -plotOnly)" >&2; exit 1 ;;
     esac
 done
 [ -n "${MENISCUS_BIN:-}" ] && export PATH="$MENISCUS_BIN:$PATH"
@@ -54,7 +60,10 @@ rows="$work/rows.txt"
 [ "$append" = yes ] || [ "$plotOnly" = yes ] || : > "$rows"
 [ "$plotOnly" = yes ] && models_to_run="" || models_to_run="$models"
 [ "$append" = yes ] || [ "$plotOnly" = yes ] || : > "$work/commands.txt"
-[ "$plotOnly" = yes ] || echo "benchmarks/stability/cubeToSphere3D.sh -resolutions \"$resolutions\" -sigmas \"$sigmas\" -models \"$models\"$([ "$append" = yes ] && echo ' -append')" >> "$work/commands.txt"
+settings=()
+[ -n "$hOverDx" ] && settings+=(-hOverDx "$hOverDx")
+[ -n "$diffusion" ] && settings+=(-diffusion "$diffusion")
+[ "$plotOnly" = yes ] || echo "benchmarks/stability/cubeToSphere3D.sh -resolutions \"$resolutions\" -sigmas \"$sigmas\" -models \"$models\"${settings[*]:+ ${settings[*]}}$([ "$append" = yes ] && echo ' -append')" >> "$work/commands.txt"
 
 for model in $models_to_run; do
     for N in $resolutions; do
@@ -64,9 +73,9 @@ for model in $models_to_run; do
             rm -rf "$case" && cp -r "$here/tutorials/surfaceTension/cubeToSphere3D" "$case"
             endTime=$(python3 -c "print(round(250 * (0.0728 / $sigma) ** 0.5, 3))")
             start=$(date +%s)
-            nice -n 10 "$case/Allrun" -model "$model" -resolution "$N" -sigma "$sigma" -endTime "$endTime" > "$case/log.Allrun" 2>&1
+            nice -n 10 "$case/Allrun" -model "$model" -resolution "$N" -sigma "$sigma" -endTime "$endTime" "${settings[@]}" > "$case/log.Allrun" 2>&1
             seconds=$(( $(date +%s) - start ))
-            # One row: model N sigma verdict asphericity separated kineticRatio densityDeviation endTime wall
+            # One row: model N sigma verdict asphericity separated kineticRatio densityDeviation endTime wall kernelSumAsphericity note
             python3 - "$case" "$model" "$N" "$sigma" "$endTime" "$seconds" >> "$rows" <<'EOF'
 import math, os, re, sys
 sys.path.insert(0, os.path.join(os.environ["MENISCUS_ETC"], "python"))
@@ -79,6 +88,7 @@ def figure(name):
     return float(m.group(1)) if m and m.group(1) != "-" else float("nan")
 finished = bool(re.search(r"^End\s*$", log, re.M))
 aspher, separated = figure("asphericity"), figure("separated_particles")
+kernel_sum = figure(r"kernel-sum asphericity \(reported\)")
 energies = mc.read_series(case, "energies")
 ratio = float("nan")
 if energies:
@@ -103,7 +113,8 @@ else:
     verdict = "holds"
 stop = re.search(r"unstable at time (\S+)", log)
 note = ("stopped at t = %s s" % stop.group(1)) if stop else ""
-print(model, N, sigma, verdict, "%.4f" % aspher, "%g" % separated, "%.3g" % ratio, "%.4f" % deviation, end, seconds, note)
+print(model, N, sigma, verdict, "%.4f" % aspher, "%g" % separated, "%.3g" % ratio, "%.4f" % deviation, end, seconds,
+      "%.4f" % kernel_sum, note)
 EOF
             tail -1 "$rows"
         done
@@ -119,16 +130,18 @@ done
     echo
     echo "($(date -u +%Y-%m-%d), a machine of $(getconf _NPROCESSORS_ONLN) cores shared with other work, each run on one thread under nice; wall seconds depend on the load.)"
     echo
-    echo "Unit cube of water in void, nu = 4e-3 m^2/s, c0 = 1 m/s, Wendland C2 at h = 1.3 dx, continuity"
-    echo "density with Molteni-Colagrossi diffusion, each run to 4.4 capillary times. Verdict: the first"
+    echo "Unit cube of water in void, nu = 4e-3 m^2/s, c0 = 1 m/s, Wendland C2 at h = ${hOverDx:-1.3} dx, continuity"
+    echo "density with ${diffusion:-molteniColagrossi} density diffusion, each run to 4.4 capillary times. Verdict: the first"
     echo "of unstable (the solver stopped), escaped (a particle left the drop), energy (kinetic energy at"
     echo "the end above 10% of its peak), density (|rho/rho0 - 1| > 5% at a written time), aspherical"
-    echo "(asphericity >= 3%); else holds."
+    echo "(asphericity >= 3%); else holds. Asphericity: the std/mean of the radius of the colour field's 1/2"
+    echo "level over 400 rays (src/post/ColourLevelSurface.hpp); kernel-sum: the std/mean of the radius of"
+    echo "the particles with a kernel sum below 0.9 at the case's h (reported; the measure before session 11)."
     echo
-    echo "| model | a/dx | sigma (N/m) | verdict | asphericity | separated | E_k end/peak | max abs(rho/rho0-1) | end (s) | wall (s) | note |"
-    echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|"
-    while read -r model N sigma verdict aspher separated ratio deviation end seconds note; do
-        echo "| $model | $N | $sigma | $verdict | $aspher | $separated | $ratio | $deviation | $end | $seconds | ${note:-} |"
+    echo "| model | a/dx | sigma (N/m) | verdict | asphericity | kernel-sum (reported) | separated | E_k end/peak | max abs(rho/rho0-1) | end (s) | wall (s) | note |"
+    echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|"
+    while read -r model N sigma verdict aspher separated ratio deviation end seconds kernelSum note; do
+        echo "| $model | $N | $sigma | $verdict | $aspher | $kernelSum | $separated | $ratio | $deviation | $end | $seconds | ${note:-} |"
     done < "$rows"
 } > "$out"
 cat "$out"
