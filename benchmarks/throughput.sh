@@ -5,7 +5,9 @@
 # generalized walls, Molteni-Colagrossi density diffusion, artificial viscosity, symplectic.
 # Case cubeToSphere3D (size 120k only, `-cases cubeToSphere3D -sizes 120k`): the unit cube
 # of water of tutorials/surfaceTension/cubeToSphere3D at a/dx = 50 (125,000 particles) with
-# Akinci surface tension (its own scheme: laminar viscosity, no walls, no gravity, c0 = 1).
+# Akinci surface tension (its own scheme: laminar viscosity, no walls, no gravity, c0 = 1),
+# at h = 1.3 dx with Molteni-Colagrossi diffusion (set here: the tutorial's csf default is
+# hOverDx 2.0 without diffusion since session 11).
 #
 #   benchmarks/throughput.sh [-sizes "10k 100k 1M"] [-cases "damBreak2D damBreak3D"]
 #                            [-threads "1 2"] [-repeat 3] [-work DIR] [-out FILE]
@@ -77,7 +79,11 @@ for case in $cases; do
             (cd "$dir" && meniscusDict system/particlesDict -entry spacing -set "$spacing" > /dev/null \
                        && meniscusGen > log.meniscusGen 2>&1)
             if [ "$case" = cubeToSphere3D ]; then
-                (cd "$dir" && meniscusDict constant/surfaceProperties -entry surfaceTension/model -set akinci > /dev/null)
+                # Issue 8's conditions (h = 1.3 dx, density diffusion), which the tutorial's csf
+                # defaults no longer are since session 11 (hOverDx 2.0, no diffusion).
+                (cd "$dir" && meniscusDict constant/surfaceProperties -entry surfaceTension/model -set akinci > /dev/null \
+                           && meniscusDict system/sphSchemes -entry hOverDx -set 1.3 > /dev/null \
+                           && meniscusDict system/sphSchemes -entry densityDiffusion/model -set molteniColagrossi > /dev/null)
             fi
         fi
         # Half the Courant limit 0.2 h / c0, with c0 = 10 sqrt(2 g H) for H = 2 (2D) or 1 (3D)

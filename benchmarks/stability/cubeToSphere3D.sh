@@ -22,8 +22,8 @@
 #   benchmarks/stability/cubeToSphere3D.sh [-resolutions "6 8 10"] [-sigmas "0.0182 0.0728 0.291"]
 #                                          [-models "csf akinci"] [-hOverDx H] [-diffusion MODEL]
 #                                          [-work DIR] [-out FILE] [-append] [-plotOnly]
-# -hOverDx and -diffusion go to every run's Allrun (the tutorial's defaults, 1.3 and
-# molteniColagrossi, when left out).
+# -hOverDx and -diffusion go to every run's Allrun (the tutorial's defaults when left out:
+# csf 2.0 and none since session 11; akinci 1.3 and molteniColagrossi).
 # -append keeps the rows of the earlier runs in DIR (rows.txt) and adds these to the table
 # (a finer spacing for one model, say); -plotOnly runs nothing and writes the table and the
 # map from DIR's rows.
