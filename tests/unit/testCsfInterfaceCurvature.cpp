@@ -2,15 +2,13 @@
 // FlatInterfaceColour.hpp): the flat interface's colour profile against the kernels'
 // normalisation and a flat lattice's kernel sums, the interface curvature of a ring disc
 // against 1/R, and the Laplace jump that csf's force density holds on a ring disc with and
-// without the options, falling with dx; the settings' keywords and errors.
+// without the options, falling with dx. (The settings' keywords and errors: testSurfaceTension.)
 
-#include "core/Dictionary.hpp"
 #include "search/CellList.hpp"
 #include "search/NeighbourList.hpp"
 #include "sph/Interaction.hpp"
 #include "sph/FlatInterfaceColour.hpp"
 #include "sph/Kernels.hpp"
-#include "sph/SurfaceSettings.hpp"
 #include "sph/SurfaceTension.hpp"
 #include "support/ParticleScene.hpp"
 
@@ -21,7 +19,6 @@
 #include <utility>
 #include <vector>
 #include <numbers>
-#include <string>
 
 namespace meniscus {
 namespace {
@@ -226,38 +223,6 @@ TEST(CsfInterfaceCurvature, TheOuterShellOfASphereHasTheInterfaceCurvature) {
         previousCurvature = curvatureError;
         previousJump = jumpError;
     }
-}
-
-Dictionary parse(const std::string& text) { return Dictionary::parse(text, "constant/surfaceProperties"); }
-
-std::string errorOf(const std::string& text) {
-    try {
-        readSurfaceTensionSettings(parse(text));
-    } catch (const FatalError& error) {
-        return error.report();
-    }
-    return "";
-}
-
-TEST(CsfInterfaceCurvature, SettingsReadTheOptionsAndRejectTheOtherModels) {
-    const SurfaceTensionSettings plain = readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; }"));
-    EXPECT_FALSE(plain.interfaceCurvature);
-    EXPECT_FALSE(plain.extendCurvature);
-    const SurfaceTensionSettings both = readSurfaceTensionSettings(
-        parse("surfaceTension { model csf; sigma 0.07; curvature interface; extendCurvature yes; }"));
-    EXPECT_TRUE(both.interfaceCurvature);
-    EXPECT_TRUE(both.extendCurvature);
-    EXPECT_FALSE(readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; curvature particle; }"))
-                     .interfaceCurvature);
-    const std::string choice = errorOf("surfaceTension\n{\n    model csf;\n    sigma 0.07;\n    curvature surface;\n}\n");
-    EXPECT_NE(choice.find("particle or interface"), std::string::npos) << choice;
-    EXPECT_NE(choice.find("line: 5"), std::string::npos) << choice;
-    EXPECT_NE(choice.find("keyword: curvature"), std::string::npos) << choice;
-    EXPECT_NE(errorOf("surfaceTension { model csf; sigma 0.07; extendCurvature maybe; }").find("yes/no"),
-              std::string::npos);
-    const std::string akinci = errorOf("surfaceTension { model akinci; sigma 0.07; extendCurvature yes; }");
-    EXPECT_NE(akinci.find("csf's curvature option only"), std::string::npos) << akinci;
-    EXPECT_NE(akinci.find("keyword: extendCurvature"), std::string::npos) << akinci;
 }
 
 }  // namespace

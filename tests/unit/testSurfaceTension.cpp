@@ -2,7 +2,8 @@
 // TimeStepLimit.hpp): the Akinci kernels' normalisations in 2D and 3D and their continuum
 // relations, the normals of a flat free surface, momentum conservation of the pair forces,
 // zero net force on a disc, the direction of the curvature force, the CSF curvature of a
-// disc, csf's corrected colour gradient, the settings' errors and the calibration table.
+// disc, csf's corrected colour gradient, the settings' errors (csf's curvature options among
+// them) and the calibration table.
 
 #include "core/Dictionary.hpp"
 #include "sph/KernelCorrection.hpp"
@@ -359,6 +360,29 @@ TEST(SurfaceSettings, ReadsTheModelsAndRejectsWhatCannotBeMeant) {
               std::string::npos);
     // The wetting entry is read by sph/AdhesionSettings.hpp (testAdhesion).
     EXPECT_EQ(errorOf("wetting { tank { contactAngle 60; } }"), "");
+}
+
+// csf's curvature options (testCsfInterfaceCurvature): off by default, on when asked, an error
+// naming the choices, and for the other models.
+TEST(SurfaceSettings, ReadsCsfsCurvatureOptionsAndRejectsThemForTheOtherModels) {
+    const SurfaceTensionSettings plain = readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; }"));
+    EXPECT_FALSE(plain.interfaceCurvature);
+    EXPECT_FALSE(plain.extendCurvature);
+    const SurfaceTensionSettings both = readSurfaceTensionSettings(
+        parse("surfaceTension { model csf; sigma 0.07; curvature interface; extendCurvature yes; }"));
+    EXPECT_TRUE(both.interfaceCurvature);
+    EXPECT_TRUE(both.extendCurvature);
+    EXPECT_FALSE(readSurfaceTensionSettings(parse("surfaceTension { model csf; sigma 0.07; curvature particle; }"))
+                     .interfaceCurvature);
+    const std::string choice = errorOf("surfaceTension\n{\n    model csf;\n    sigma 0.07;\n    curvature surface;\n}\n");
+    EXPECT_NE(choice.find("particle or interface"), std::string::npos) << choice;
+    EXPECT_NE(choice.find("line: 5"), std::string::npos) << choice;
+    EXPECT_NE(choice.find("keyword: curvature"), std::string::npos) << choice;
+    EXPECT_NE(errorOf("surfaceTension { model csf; sigma 0.07; extendCurvature maybe; }").find("yes/no"),
+              std::string::npos);
+    const std::string akinci = errorOf("surfaceTension { model akinci; sigma 0.07; extendCurvature yes; }");
+    EXPECT_NE(akinci.find("csf's curvature option only"), std::string::npos) << akinci;
+    EXPECT_NE(akinci.find("keyword: extendCurvature"), std::string::npos) << akinci;
 }
 
 TEST(SurfaceCalibration, FindsTheEntryOfTheKernelDimensionAndHOverDx) {
