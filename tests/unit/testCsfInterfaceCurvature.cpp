@@ -11,6 +11,7 @@
 #include "sph/Kernels.hpp"
 #include "sph/SurfaceTension.hpp"
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,12 +37,20 @@ void checkProfile(const Kernel& kernel) {
     EXPECT_DOUBLE_EQ(profile.colour(kernel.support()), 1);
     EXPECT_DOUBLE_EQ(profile.depth(1.2), kernel.support());
     double previous = 0.5;
-    for (int k = 1; k < 20; ++k) {
+    // In float the last few points, where the colour is 1 to within an ulp, say nothing: to
+    // 0.8 of the support there (csf reads depths to h, half the support with Wendland C2).
+    for (int k = 1; k < (test::realIsFloat ? 17 : 20); ++k) {
         const double d = k * kernel.support() / 20;
         EXPECT_GT(profile.colour(d), previous);
         previous = profile.colour(d);
-        EXPECT_NEAR(profile.depth(profile.colour(d)), d, 1e-9 * kernel.h + 1e-6 * d);
-        EXPECT_NEAR(profile.depth(1 - profile.colour(d)), -d, 1e-9 * kernel.h + 1e-6 * d);
+        // In float the colour's round-off, an ulp of 1, is a depth of ulps / c'(d), which grows
+        // towards the support where the profile flattens: 8 of them (the double build: 0).
+        const double slope = (profile.colour(d + 0.01 * kernel.h) - profile.colour(d - 0.01 * kernel.h)) /
+                             (0.02 * kernel.h);
+        const double tolerance = 1e-9 * kernel.h + 1e-6 * d + (test::realIsFloat ? 8 * test::realEpsilon / slope : 0);
+        ASSERT_GT(slope, 0) << "d " << d;
+        EXPECT_NEAR(profile.depth(profile.colour(d)), d, tolerance);
+        EXPECT_NEAR(profile.depth(1 - profile.colour(d)), -d, tolerance);
     }
 }
 
