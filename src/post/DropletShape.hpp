@@ -17,7 +17,8 @@
 // from a lattice at h = 2 dx: the layer's thickness, not the shape.
 // Colour-level radius and asphericity: the mean and std/mean of the radius at which the
 // drop's colour field crosses 1/2 along fixed rays from the centroid (ColourLevelSurface.hpp;
-// h_m = 1.3 dx whatever the case's h): 1.1% for that lattice sphere, and it falls with dx.
+// h_m = 1.3 dx whatever the case's h): 1.8% for that lattice sphere (centred off its symmetry
+// points), 0.9% at R/dx 12.4 (testColourLevelSurface).
 //
 //   drop
 //   {
