@@ -12,6 +12,7 @@
 // is exactly 1 (the kernel's own normalisation is checked in testCsfInterfaceCurvature).
 
 #include "core/Real.hpp"
+#include "core/Simpson.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,15 +36,11 @@ public:
         for (int k = 0; k <= intervals; ++k) {
             const double t = k * double(step_);
             const double reach = std::sqrt(std::max(0.0, double(support_) * double(support_) - t * t));
-            const double h = reach / intervals;
-            double sum = 0;
-            for (int m = 0; m <= intervals; ++m) {
-                const double rho = m * h;
-                const double weight = (m == 0 || m == intervals) ? 1 : (m % 2 ? 4 : 2);
+            const auto integrand = [&](double rho) {
                 const double w = double(kernel.value(Real(std::sqrt(t * t + rho * rho))));
-                sum += weight * (Dim == 2 ? w : w * rho);
-            }
-            projected[k] = (Dim == 2 ? 2.0 : 2.0 * std::numbers::pi) * sum * h / 3;
+                return Dim == 2 ? w : w * rho;
+            };
+            projected[k] = (Dim == 2 ? 2.0 : 2.0 * std::numbers::pi) * simpsonIntegral(integrand, 0.0, reach, intervals);
         }
         // c(d) - 1/2 by the trapezoidal rule on the table (W1 is smooth and the step is
         // support / 400: its error is far below the particles' own).

@@ -22,6 +22,7 @@
 // The constants, their 2D counterparts and the continuum relations: doc/surface-tension.md.
 
 #include "core/Real.hpp"
+#include "core/Simpson.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
@@ -98,16 +99,9 @@ struct AkinciAdhesionKernel {
 // falls on a node).
 template <int Dim, class PairFunction>
 Real flatSurfaceTension(PairFunction f, Real rho0, Real support) {
-    constexpr int intervals = 2000;
-    const Real step = support / intervals;
     const int power = Dim == 3 ? 4 : 3;
-    Real sum = 0.0;
-    for (int k = 0; k <= intervals; ++k) {
-        const Real r = k * step;
-        const Real weight = (k == 0 || k == intervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
-        sum += weight * std::pow(r, power) * f(r);
-    }
-    const Real integral = sum * step / 3.0;
+    const Real integral =
+        simpsonIntegral([&](Real r) { return std::pow(r, power) * f(r); }, Real(0), support, 2000);
     return (Dim == 3 ? std::numbers::pi / 8.0 : 1.0 / 3.0) * rho0 * rho0 * integral;
 }
 
