@@ -47,7 +47,7 @@ public:
                     << (Dim == 3 ? "21/7040" : "395/(25536 pi)") << "), h_c = " << support << " m and f = "
                     << correction.factor;
                 if (correction.measured)
-                    how << " measured (etc/surfaceTension/akinciCalibration, " << correction.note << ")";
+                    how << " from etc/surfaceTension/akinciCalibration (" << correction.note << ")";
                 else
                     how << " (--> WARNING: no measured correction for " << Kernel::name << ", " << Dim
                         << "D, hOverDx " << hOverDx << " in etc/surfaceTension/akinciCalibration: "

@@ -33,3 +33,11 @@ add_test(NAME oscillatingDroplet2D_validateSelfTest
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tutorials/surfaceTension/oscillatingDroplet2D/validate -selfTest)
 set_tests_properties(oscillatingDroplet2D_validateSelfTest PROPERTIES LABELS unit
   ENVIRONMENT MENISCUS_ETC=${CMAKE_SOURCE_DIR}/etc)
+
+# The mechanical pressure of the drops' validate scripts (etc/python/mechanicalPressure.py):
+# the pair virials on lattices whose answers are known (corrected: p to 1e-12; uncorrected:
+# the 2D lattice moment 0.9739; the cohesion's continuum virial within 3%; the viscous
+# virial's sign). No run needed.
+add_test(NAME mechanicalPressure_selfTest
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/etc/python/mechanicalPressure.py -selfTest)
+set_tests_properties(mechanicalPressure_selfTest PROPERTIES LABELS unit)
