@@ -112,7 +112,7 @@ ContactAngle::Result ContactAngle::measure(const Snapshot& snapshot, const std::
 }
 
 ContactAngle::ContactAngle(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context)
-    : FunctionObject(name, context), kernel_(caseKernel(context)) {
+    : FunctionObject(name, context), kernel_(caseKernel(context, surfaceThresholdsHOverDx)) {
     std::vector<std::string> keys = commonFunctionObjectKeywords();
     keys.insert(keys.end(), {"walls", "groups", "normal", "excludeLayers", "surfaceThreshold", "surface",
                              "gradientThreshold"});

@@ -10,6 +10,12 @@
 //  - thetaCap: theta = 2 atan(h / a) of a spherical cap of height h above the wall and base
 //    radius a (the half width of the drop's bottom layer plus dx/2), no fit, exact for a cap.
 //
+// The surface particles are found with the case's kernel at h = 1.3 dx, the h at which the
+// thresholds of FreeSurface.hpp flag the outer layer only (surfaceThresholdsHOverDx): at
+// the case's h = 2.0 dx they flag part of the second layer as well, and the fit read the
+// lattice caps of a 150-degree drop 3.1, 2.2, 1.4, 1.0 degrees high at R0/dx 10, 15, 20, 30
+// (doc/validation.md, "Sessile drops: the receding angles' drift (session 12)").
+//
 // The wall's surface w is the largest x.n + dx/2 of the wall group's particles under the
 // drop's footprint (within its extent across n), so a tank's side walls do not count.
 //

@@ -18,6 +18,13 @@ namespace meniscus {
 
 constexpr double defaultSurfaceThreshold = 0.9;
 
+// The smoothing length over the spacing at which both thresholds here were measured. With a
+// wider support the sums fall below them deeper in: at h = 2.0 dx the kernel sum flags part
+// of the second layer too (lattice caps, tests/unit/testFunctionObjectsWall.cpp), so a fit
+// through the "surface" reads a radius up to 6% small. contactAngle detects its surface with
+// the case's kernel at this h/dx, whatever the case's own.
+constexpr double surfaceThresholdsHOverDx = 1.3;
+
 // The kernel sum of each particle of `particles` over `particles` (in their order).
 std::vector<double> kernelSums(const Snapshot& snapshot, const KernelFunction& kernel,
                                const std::vector<std::size_t>& particles);

@@ -28,11 +28,11 @@ KernelFunction::KernelFunction(const std::string& name, int dimensions, double h
     else throw FatalError("dimensions must be 2 or 3, not " + std::to_string(dimensions));
 }
 
-KernelFunction caseKernel(const FunctionObjectContext& context) {
+KernelFunction caseKernel(const FunctionObjectContext& context, std::optional<double> hOverDx) {
     const SchemeSettings scheme =
         readSchemeSettings(Dictionary::readFile(context.caseDir / "system" / "sphSchemes"));
     return KernelFunction(scheme.kernel, context.domain.dimensions,
-                          scheme.hOverDx * context.domain.spacing);
+                          hOverDx.value_or(scheme.hOverDx) * context.domain.spacing);
 }
 
 }  // namespace meniscus

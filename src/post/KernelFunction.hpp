@@ -7,6 +7,7 @@
 #include "post/FunctionObject.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace meniscus {
@@ -30,7 +31,8 @@ private:
 };
 
 // The kernel that system/sphSchemes of the case names, h from its hOverDx and the domain's
-// spacing (the solver's defaults where sphSchemes leaves them out).
-KernelFunction caseKernel(const FunctionObjectContext& context);
+// spacing (the solver's defaults where sphSchemes leaves them out); with `hOverDx` given,
+// the same kernel at h = hOverDx * spacing instead (for thresholds calibrated at that h).
+KernelFunction caseKernel(const FunctionObjectContext& context, std::optional<double> hOverDx = std::nullopt);
 
 }  // namespace meniscus

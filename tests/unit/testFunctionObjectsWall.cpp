@@ -25,12 +25,12 @@ struct CapScene {
 };
 
 // The cap of a circle of radius R whose centre lies R cos(theta) below the wall's surface
-// y = 0 (so it meets the wall at theta inside the liquid), on a wall 3 dx thick, offset
-// along x from the lattice's symmetry.
-CapScene cap(double thetaDegrees, double R, double dx) {
+// y = 0 (so it meets the wall at theta inside the liquid), on a wall 3 dx thick, its centre
+// `offset` spacings along x from the lattice's symmetry.
+CapScene cap(double thetaDegrees, double R, double dx, double offset = 0.3) {
     CapScene scene{test::emptySnapshot(2, dx), {}, {}};
     const double theta = thetaDegrees * std::numbers::pi / 180;
-    const Eigen::Vector3d middle(0.3 * dx, -R * std::cos(theta), 0);
+    const Eigen::Vector3d middle(offset * dx, -R * std::cos(theta), 0);
     addLattice(scene.snapshot, test::vec(-2 * R, 0, 0), test::vec(2 * R, 2 * R, 0),
                [&](const Eigen::Vector3d& x) { return (x - middle).norm() <= R; }, 0, true, rho0);
     addLattice(scene.snapshot, test::vec(-3 * R, -3 * dx, 0), test::vec(3 * R, 0, 0), [](const auto&) { return true; }, 1, false,
@@ -94,6 +94,49 @@ TEST(ContactAngle, SphericalCapIn3D) {
         EXPECT_NEAR(result.thetaCap, thetaDegrees, 4.0);
         EXPECT_NEAR(result.radius, R, 0.7 * dx);
         EXPECT_NEAR(result.wallSurface, 0, 1e-15);
+    }
+}
+
+// The sessile drops' caps (the area of a half disc of R0, as tutorials/wetting/sessileDrop2D)
+// at R0/dx 10, 15, 20 and 30, cut from the lattice at eight offsets across it, in a case at
+// hOverDx 2.0: the function object finds the surface at h = 1.3 dx, where the kernel sum's
+// threshold flags the outer layer. Measured, the mean fit's error: 60 degrees +0.29, +0.06,
+// -0.04, -0.06; 120: +1.26, +0.46, +0.27, -0.13; 150: -0.86, -0.15, -0.19, -0.18. With the
+// case's h = 2.0 dx the kernel sum flagged part of the second layer too and the fit read
+// high by a bias falling with resolution (150: +3.10, +2.17, +1.43, +0.98; 60: +2.30, +1.06,
+// +0.61, +0.31), which made the drops' errors look as if they grew with resolution
+// (doc/validation.md, "Sessile drops: the receding angles' drift (session 12)").
+// Tolerances: 1.5 degrees at R0/dx 10, 0.6 from 15 on.
+TEST(ContactAngle, SessileCapsInACaseAtHOverDx2) {
+    const double dx = 1e-4;
+    PostCase postCase(2, dx, {{"drop", 0, GroupKind::Fluid}, {"plate", 1, GroupKind::Wall}},
+                      "kernel wendlandC2;\nhOverDx 2.0;\n");
+    const Dictionary functions = test::functionDict("angle { type contactAngle; walls (plate); }");
+    FunctionObjectList list(&functions, postCase.context);
+    const KernelFunction surfaceKernel("wendlandC2", 2, surfaceThresholdsHOverDx * dx);
+    int written = 0;
+    for (const double thetaDegrees : {60.0, 120.0, 150.0}) {
+        for (const double cells : {10.0, 15.0, 20.0, 30.0}) {
+            const double t = thetaDegrees * std::numbers::pi / 180, R0 = cells * dx;
+            const double R = R0 * std::sqrt(0.5 * std::numbers::pi / (t - std::sin(t) * std::cos(t)));
+            double sum = 0, last = 0;
+            const int offsets = 8;
+            for (int k = 0; k < offsets; ++k) {
+                CapScene scene = cap(thetaDegrees, R, dx, (k + 0.5) / offsets);
+                scene.snapshot.time = ++written;
+                list.executeAll(scene.snapshot);
+                last = ContactAngle::measure(scene.snapshot, scene.drop, scene.wall, surfaceKernel,
+                                             ContactAngle::Settings{}).thetaFit;
+                sum += last;
+            }
+            const auto table = test::readDat(postCase.dir() / "postProcessing/angle/0/angle.dat");
+            // The .dat holds 10 significant digits: 1e-6 degree.
+            EXPECT_NEAR(table.at(table.rows.size() - 1, "thetaFit"), last, 1e-6)
+                << "the function object finds the surface at h = 1.3 dx";
+            const double error = sum / offsets - thetaDegrees;
+            std::cout << "cap " << thetaDegrees << " at R0/dx " << cells << ": mean fit error " << error << "\n";
+            EXPECT_LT(std::abs(error), cells == 10 ? 1.5 : 0.6) << thetaDegrees << " at R0/dx " << cells;
+        }
     }
 }
 
