@@ -8,8 +8,10 @@
 //    so that it expands as it moves: the momentum stays M U0 (the pair forces are
 //    antisymmetric), the centroid moves at U0, the kinetic energy grows from M |U0|^2 / 2.
 
+#include "core/Real.hpp"
 #include "fields/FieldIO.hpp"
 #include "support/PostScene.hpp"
+#include "support/RoundOff.hpp"
 #include "support/SmallTank.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 using test::TemporaryCase;
 
-constexpr double rho0 = 1000, g = 9.81;
+constexpr double rho0 = 1000, g = 9.81, spacing = 0.01;
+
+// The mass of `particles` particles of rho0 dx^2 as the solver holds it: each particle's mass
+// rounded to Real once (core/Real.hpp; 0.1 kg is 0.1 + 1.5e-9 in float), the identity in double.
+double heldMass(int particles) { return particles * double(Real(rho0 * spacing * spacing)); }
 
 const std::string controlDict = R"(
 application meniscus; startFrom latestTime; startTime 0; stopAt endTime; endTime ENDTIME;
@@ -103,7 +109,7 @@ functions
 
     const auto balance = test::readDat(tank.dir() / "postProcessing/balance/0.25/balance.dat");
     EXPECT_EQ(balance.rows.back()[balance.column("massDrift")], 0) << "particle masses are constant";
-    EXPECT_NEAR(balance.at(0, "mass"), rho0 * 0.4 * H, 1e-6);
+    EXPECT_NEAR(balance.at(0, "mass"), heldMass(40 * 20), 1e-6) << "rho0 0.4 H";
     const auto energy = test::readDat(tank.dir() / "postProcessing/energy/0.25/energy.dat");
     EXPECT_LT(energy.rows.back()[energy.column("kinetic")], 1e-4 * weight * H) << "at rest";
 
@@ -143,7 +149,12 @@ regions { water { kind fluid; shape box; min (0 0 0); max (0.1 0.1 0); } }
     std::filesystem::remove(flow.dir() / "0" / "p");
     ASSERT_EQ(flow.run("meniscus"), 0) << flow.out << flow.err;
 
-    const double M = rho0 * 0.1 * 0.1;
+    const double M = heldMass(10 * 10);  // rho0 0.1 0.1, the masses as held in Real
+    // In float each step rounds the velocities (0.5 m/s to half an ulp, 3e-8 m/s): over the
+    // run's ~80 steps and 100 particles of 0.1 kg the momentum walks by about 3e-8 sqrt(80 x
+    // 100) 0.1 = 2.7e-7 kg m/s; measured |P - P0| up to 1.3e-7 (0.11 ulp of M), the mean U_x
+    // 4.8e-9 m/s off. The floor, 2 ulps of M (2.4e-6 kg m/s), and of 1 m/s for the mean velocity.
+    constexpr double momentumRoundOff = test::roundOffFloor(1e-9, 2), driftRoundOff = test::roundOffFloor(1e-10, 2);
     const auto balance = test::readDat(flow.dir() / "postProcessing/balance/0/balance.dat");
     double largestDrift = 0;
     for (std::size_t k = 0; k < balance.rows.size(); ++k)
@@ -152,9 +163,9 @@ regions { water { kind fluid; shape box; min (0 0 0); max (0.1 0.1 0); } }
               << " kg m/s for M |U0| = " << M * U0.norm() << "\n";
     ASSERT_GT(balance.rows.size(), 5u);
     for (std::size_t k = 0; k < balance.rows.size(); ++k) {
-        EXPECT_NEAR(balance.at(k, "momentum_x"), M * U0.x(), 1e-9 * M) << "row " << k;
-        EXPECT_NEAR(balance.at(k, "momentum_y"), M * U0.y(), 1e-9 * M) << "row " << k;
-        EXPECT_LT(balance.at(k, "momentumDrift"), 1e-10 * M) << "row " << k;
+        EXPECT_NEAR(balance.at(k, "momentum_x"), M * U0.x(), momentumRoundOff * M) << "row " << k;
+        EXPECT_NEAR(balance.at(k, "momentum_y"), M * U0.y(), momentumRoundOff * M) << "row " << k;
+        EXPECT_LT(balance.at(k, "momentumDrift"), driftRoundOff * M) << "row " << k;
         EXPECT_EQ(balance.at(k, "massDrift"), 0);
     }
     // The block drifts at U0 as a whole; its mean velocity is U0 and the kinetic energy of
@@ -162,7 +173,7 @@ regions { water { kind fluid; shape box; min (0 0 0); max (0.1 0.1 0); } }
     const auto block = test::readDat(flow.dir() / "postProcessing/block/0/block.dat");
     const std::size_t last = block.rows.size() - 1;
     const double t = block.at(last, "time");
-    EXPECT_NEAR(block.at(last, "U_x"), U0.x(), 1e-9);
+    EXPECT_NEAR(block.at(last, "U_x"), U0.x(), momentumRoundOff);
     EXPECT_NEAR(block.at(last, "x"), 0.05 + U0.x() * t, 1e-6);
     const auto energy = test::readDat(flow.dir() / "postProcessing/energy/0/energy.dat");
     EXPECT_NEAR(energy.at(0, "kinetic"), 0.5 * M * U0.squaredNorm(), 1e-9);

@@ -4,6 +4,7 @@
 // the walls and the surface must be rho0 g (H - y); the walls must hold the water at every
 // written time; and the mass is conserved exactly (particle masses are constant).
 
+#include "core/Real.hpp"
 #include "fields/TimeDirectory.hpp"
 #include "particles/Domain.hpp"
 #include "sph/CaseState.hpp"
@@ -32,12 +33,15 @@ struct FluidTotals {
     double mass = 0;
 };
 
+// The masses as the solver holds them: rounded to Real (core/Real.hpp; meniscusGen writes the
+// start in double, 0.1 kg is 0.1 + 1.5e-9 in float; the later times are written from Real and
+// round to themselves), the identity in double.
 FluidTotals fluidTotals(const Snapshot& state) {
     FluidTotals totals;
     for (std::size_t i = 0; i < state.size(); ++i)
         if (state.isFluid[i]) {
             ++totals.count;
-            totals.mass += state.mass[i];
+            totals.mass += double(Real(state.mass[i]));
         }
     return totals;
 }

@@ -13,6 +13,7 @@
 #include "sph/SurfaceTension.hpp"
 #include "sph/TimeStepLimit.hpp"
 #include "support/ParticleScene.hpp"
+#include "support/RoundOff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,8 +49,12 @@ TEST(AkinciKernels, CohesionIntegralsAndContinuumRelations) {
     const auto f3 = [&](double r) { return c3.value(r); };
     const auto f2 = [&](double r) { return c2.value(r); };
     // The paper's 3D constant: integral over space 79/336; the derived 2D one: the same over the plane.
-    EXPECT_NEAR(4 * pi * moment(f3, 2, hc), 79.0 / 336.0, 1e-9);
-    EXPECT_NEAR(2 * pi * moment(f2, 1, hc), 79.0 / 336.0, 1e-9);
+    // In float the kernel's values are Real: its constant rounded once (up to half an ulp, the
+    // same sign at every r) and each of the 4001 values rounded; one ulp of 1 is 4 ulps of the
+    // integral 0.235 (measured 9.6e-9 and 9.0e-9, 0.08 of the floor).
+    constexpr double integralRoundOff = test::roundOffFloor(1e-9, 1);
+    EXPECT_NEAR(4 * pi * moment(f3, 2, hc), 79.0 / 336.0, integralRoundOff);
+    EXPECT_NEAR(2 * pi * moment(f2, 1, hc), 79.0 / 336.0, integralRoundOff);
     // Continuous at h_c/2 (both branches give c h_c^6 / 64).
     EXPECT_NEAR(c3.value(0.5 * hc * (1 - 1e-12)), c3.value(0.5 * hc * (1 + 1e-12)), 1e-9 * c3.value(0.5 * hc));
     // Repulsive below 0.2729 h_c, attractive above, zero beyond the support.
@@ -63,8 +68,9 @@ TEST(AkinciKernels, CohesionIntegralsAndContinuumRelations) {
                 21.0 / 7040.0 * gamma * rho0 * rho0 * hc * hc, 1e-9 * gamma * rho0 * rho0 * hc * hc);
     EXPECT_NEAR(flatSurfaceTension<2>([&](double r) { return gamma * f2(r); }, rho0, hc),
                 395.0 / (25536.0 * pi) * gamma * rho0 * rho0 * hc * hc, 1e-9 * gamma * rho0 * rho0 * hc * hc);
-    EXPECT_DOUBLE_EQ(AkinciCohesionKernel<3>::continuumFactor, 21.0 / 7040.0);
-    EXPECT_DOUBLE_EQ(AkinciCohesionKernel<2>::continuumFactor, 395.0 / (25536.0 * pi));
+    // The factors are Real constants: the fractions rounded to Real once (the identity in double).
+    EXPECT_DOUBLE_EQ(AkinciCohesionKernel<3>::continuumFactor, Real(21.0 / 7040.0));
+    EXPECT_DOUBLE_EQ(AkinciCohesionKernel<2>::continuumFactor, Real(395.0 / (25536.0 * pi)));
 }
 
 TEST(AkinciKernels, AdhesionIntegrals) {
@@ -120,29 +126,37 @@ TEST(AkinciNormals, FlatSurfacePointsOutwardWithTheExpectedMagnitude) {
     const int steps = 4000;
     for (int k = -steps; k <= steps; ++k) line += scene.kernel.value(std::hypot(k * hc / steps, 0.5 * dx)) * hc / steps;
     const double expected = hc * line;
+    // What cancels (n.x on the top row, all of n in the bulk) cancels to round-off. In float
+    // the lattice is not one: the positions are rounded to Real, half an ulp at 0.1-0.25 m is
+    // 7.5e-9 m = 7.5e-7 dx, about 6 ulps of each pair's r_ij, carried into some 30 terms of
+    // several times n's size each (n ~ 1). Measured in float: n.x 7.1e-7 (6 ulps of 1), the
+    // bulk's |n| 1.8e-6 of `expected` (15.7 ulps); the floors are about 5 and 4 times those.
+    constexpr double rowRoundOff = test::roundOffFloor(1e-12, 32);
+    constexpr double bulkRoundOff = test::roundOffFloor(1e-10, 64);
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector x = scene.particles.position[i];
         if (x.x() < 10 * dx || x.x() > 30 * dx) continue;  // away from the side faces
         const Vector n = model.normal[i];
         if (x.y() > 19 * dx) {  // the top row
-            EXPECT_NEAR(n.x(), 0, 1e-12) << "x " << x.transpose();
+            EXPECT_NEAR(n.x(), 0, rowRoundOff) << "x " << x.transpose();
             EXPECT_GT(n.y(), 0);
             EXPECT_NEAR(n.y(), expected, 0.03 * expected) << "x " << x.transpose();
         } else if (x.y() > 5 * dx && x.y() < 15 * dx) {  // more than a support inside
-            EXPECT_LT(n.norm(), 1e-10 * expected) << "x " << x.transpose();
+            EXPECT_LT(n.norm(), bulkRoundOff * expected) << "x " << x.transpose();
         }
     }
 }
 
-// Sum_i F_i and sum_i |F_i| of a model over the fluid particles.
+// Sum_i F_i and sum_i |F_i| of a model over the fluid particles, summed in double (in the
+// float build too: what is left is the forces' own round-off, not the test's sum's).
 template <class Model>
-std::pair<Vector, double> netForce(const test::ParticleScene2D& scene, Model& model) {
+std::pair<Eigen::Vector2d, double> netForce(const test::ParticleScene2D& scene, Model& model) {
     model.prepare(scene.particles, scene.neighbours);
-    Vector sum = Vector::Zero();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     double magnitude = 0;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const Vector F = model.forceOn(scene.particles, i, scene.neighbours.of(i));
-        sum += F;
+        sum += toDouble(F);
         magnitude += F.norm();
     }
     return {sum, magnitude};
@@ -173,9 +187,11 @@ TEST(SurfaceForcesMomentum, PairForcesAreAntisymmetric) {
     ASSERT_GT(pairs, 1000u);
     EXPECT_GT(largest, 0);
     EXPECT_LT(worst, 1e-14 * largest);
-    // And so the net force on the whole set vanishes to round-off.
+    // And so the net force on the whole set vanishes to round-off: each F_i's own, a Real sum
+    // of some 30 pair terms that cancel in the bulk (in float measured 0.12 and 0.08 ulp of
+    // sum |F_i|; the floor 4 ulps).
     for (const auto& [sum, magnitude] : {netForce(scene, akinci), netForce(scene, pairwise)})
-        EXPECT_LT(sum.norm(), 1e-13 * magnitude);
+        EXPECT_LT(sum.norm(), test::roundOffFloor(1e-13, 4) * magnitude);
 }
 
 TEST(SurfaceForcesMomentum, DiscHasZeroNetForce) {
@@ -185,7 +201,8 @@ TEST(SurfaceForcesMomentum, DiscHasZeroNetForce) {
     ContinuumSurfaceForce<2> csf(0.07, scene.kernel.h);
     for (const auto& [sum, magnitude] : {netForce(scene, akinci), netForce(scene, pairwise), netForce(scene, csf)}) {
         EXPECT_GT(magnitude, 0);
-        EXPECT_LT(sum.norm(), 1e-12 * magnitude);
+        // The forces' round-off, as above (in float 0.26, 0.26 and 0.08 ulp; the floor 4 ulps).
+        EXPECT_LT(sum.norm(), test::roundOffFloor(1e-12, 4) * magnitude);
     }
 }
 
@@ -276,17 +293,22 @@ TEST(ContinuumSurfaceForce, TheCorrectedColourGradientAddsUpToTheContinuumJumpAc
     kernelGradientCorrections(scene.particles, scene.neighbours, correction);
     const double bulkMoment = 1 / correction[20 * 20 + 10](1, 1);  // the particle at (20.5, 10.5) dx
     ASSERT_NEAR(bulkMoment, 0.974, 0.001);
+    // The column's 10 gradients, each a Real sum of some 25 pair terms that cancel to the
+    // flux, with the positions' rounding (7.5e-7 dx at 0.2 m) in each term: in float 1.65 ulps
+    // of 1 from the plain moment (whose 1 / L_yy is itself rounded), 1.0 from -1/2; the floor
+    // 16 ulps.
+    constexpr double jumpRoundOff = test::roundOffFloor(1e-10, 16);
     std::vector<Vector> plain, corrected;
     colourGradients(scene.particles, scene.neighbours, plain);
     colourGradients(scene.particles, scene.neighbours, corrected, correction.data());
-    EXPECT_NEAR(colourJumpAcrossTheTop(scene, plain, dx), -bulkMoment / 2, 1e-10);
-    EXPECT_NEAR(colourJumpAcrossTheTop(scene, corrected, dx), -0.5, 1e-10);
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, plain, dx), -bulkMoment / 2, jumpRoundOff);
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, corrected, dx), -0.5, jumpRoundOff);
 
     // The csf model's own pass (correctedColourGradient) gives the corrected one.
     ContinuumSurfaceForce<2> csf(0.07, scene.kernel.h);
     csf.correctedColourGradient = true;
     csf.prepare(scene.particles, scene.neighbours);
-    EXPECT_NEAR(colourJumpAcrossTheTop(scene, csf.gradient, dx), -0.5, 1e-10);
+    EXPECT_NEAR(colourJumpAcrossTheTop(scene, csf.gradient, dx), -0.5, jumpRoundOff);
 }
 
 TEST(ContinuumSurfaceForce, TheCorrectedColourGradientStaysAntisymmetric) {
@@ -301,17 +323,18 @@ TEST(ContinuumSurfaceForce, TheCorrectedColourGradientStaysAntisymmetric) {
         kernelGradientCorrections(scene.particles, scene.neighbours, correction);
         std::vector<Vector> gradient;
         colourGradients(scene.particles, scene.neighbours, gradient, correction.data());
-        Vector sum = Vector::Zero();
+        Eigen::Vector2d sum = Eigen::Vector2d::Zero();  // in double: the gradients' round-off, not the sum's
         double magnitude = 0, changed = 0;
         std::vector<Vector> plain;
         colourGradients(scene.particles, scene.neighbours, plain);
         for (std::size_t i = 0; i < scene.particles.size(); ++i) {
             const double volume = scene.particles.mass[i] / scene.particles.density[i];
-            sum += volume * gradient[i];
+            sum += volume * toDouble(gradient[i]);
             magnitude += volume * gradient[i].norm();
             changed = std::max(changed, double((gradient[i] - plain[i]).norm() / plain[i].norm()));
         }
-        EXPECT_LT(sum.norm(), 1e-12 * magnitude);
+        // The gradients' own round-off (in float 0.07 and 0.12 ulp of the sum of magnitudes).
+        EXPECT_LT(sum.norm(), test::roundOffFloor(1e-12, 4) * magnitude);
         EXPECT_GT(changed, 0.01);  // the correction does act on the disordered disc
     }
 }
