@@ -15,7 +15,7 @@ with F_ij the force of j on i. Every force of the momentum equation is a pair fo
   * akinci's cohesion, F_ij = -gamma m_i m_j K_ij C(r) r_ij / r;
   * Monaghan's artificial viscosity, F_ij = -m_i m_j Pi_ij grad_i W_ij for approaching pairs.
 akinci's curvature term is left out: inside the drop (within R/2, where the jump is read)
-the normals vanish, and its virial there was measured at 0.2% of the jump (doc/validation.md,
+the normals vanish, and its virial there was measured at 0.06 sigma / R at most (doc/validation.md,
 session 12). The laminar viscosity of Morris et al. (1997) acts along u_ij, not r_ij: at
 rest it carries no mean pressure.
 
