@@ -33,9 +33,15 @@
 //     direction of the wall part of that sum, its distance from the wall d the smallest
 //     (x_i - x_k) . (-n_w) over those wall particles, and its unit normal (for the
 //     curvature) is blended towards the angle's normal n_theta = n_w cos(theta) + t_w sin(theta),
-//       n = normalise(f n_own + (1 - f) n_theta),  f = clamp((d - dx) / h, 0, 1),
+//       n = normalise(f n_own + (1 - f) n_theta),  f = s^2,  s = clamp((d - dx) / h, 0, 1),
 //     so the first fluid layer (d = dx) carries the angle's normal and the condition fades
 //     out over one smoothing length above it (a step would make the curvature jump).
+//     Brackbill's condition belongs to the contact line, which the particles of the first
+//     layer carry; those particles ride up to half a spacing above the first row as the
+//     line moves. f = s^2 has zero slope at d = dx, so they keep the angle's normal to first
+//     order in that height (f = 0.06 at d = 1.5 dx with h = 2 dx, where f = s gave 0.25 and
+//     diluted the condition of a receding line: its angle settled 4-6 degrees low;
+//     doc/validation.md, "The contact-angle condition's blend (session 13)").
 //     A particle whose own normal has no wall-tangential part (t_w undefined) keeps its own.
 // The wall's own particles get no normal and no force: only fluid particles are corrected.
 
@@ -126,7 +132,8 @@ struct WallContactAngle {
             }
             const Vector own = gradient[i] / magnitude;
             unitNormal[i] = own;
-            const Real f = std::clamp((distance - dx) / h, Real(0), Real(1));
+            const Real s = std::clamp((distance - dx) / h, Real(0), Real(1));
+            const Real f = s * s;
             const Real theta = thetaOfGroup[static_cast<std::size_t>(particles.group[nearest])];
             Vector angleNormal;
             if (f < Real(1) && contactAngleNormal<Dim>(wallNormal, own, theta, angleNormal)) {

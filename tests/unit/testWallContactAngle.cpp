@@ -189,8 +189,8 @@ TEST(WallContactAngle, OnlyTheGroupsWithAnAngleTakePart) {
 }
 
 TEST(WallContactAngle, BlendsOverOneSmoothingLengthAboveTheFirstLayer) {
-    // The second layer (d = 2 dx) is blended with f = dx / h: its normal lies between the
-    // angle's normal and its own (the colour's with the wall).
+    // The second layer (d = 2 dx) is blended with f = (dx / h)^2: its normal lies between
+    // the angle's normal and its own (the colour's with the wall).
     const double dx = 0.01, theta = 150;
     BlockOnAWall block(dx);
     const double h = block.scene.kernel.h;
@@ -205,7 +205,7 @@ TEST(WallContactAngle, BlendsOverOneSmoothingLengthAboveTheFirstLayer) {
     const Colour c = corrected(block.scene, condition, 0.1 / h);
     Vector angleNormal;
     ASSERT_TRUE(contactAngleNormal<2>(Vector(0, -1), ownWithWall, theta * degree, angleNormal));
-    const double f = dx / h;
+    const double f = (dx / h) * (dx / h);
     const Vector expected = (f * ownWithWall + (1 - f) * angleNormal).normalized();
     // Float: the blend of two unit normals in Real, 2 ulps of 1 (measured 0.7 ulp).
     EXPECT_NEAR((c.normal[second] - expected).norm(), 0, test::roundOffFloor(1e-9, 2));
