@@ -158,17 +158,29 @@ struct MotionBounds {
     Real maxAcceleration = 0;
 };
 
+// No pair term beyond the momentum equation's own: the default of accelerations, with which
+// it compiles to the sweep of a run without surface tension (issue 8: pay for what you use).
+template <int Dim>
+struct NoPairAccelerations {};
+
 // `bodyAcceleration`: gravity plus the constant body force (constant/bodyForce).
 // `wallVelocity`: per particle, the velocity of a wall particle in the laminar term (read for
 // wall neighbours only); nullptr: the particles' own velocity (dynamic walls).
 // `correction`: with Corrected, L_i of every particle (sph/KernelCorrection.hpp), applied to
 // the pressure term as (L_i + L_j) / 2 grad_i W_ij (L_i alone against a wall).
-template <int Dim, bool ArtificialViscosity, bool LaminarViscosity = false, bool Corrected = false>
+// `surfacePairs`: a surface-tension model whose pair accelerations of the fluid pairs,
+// pairAccelerations(particles, i, j, r_ij) -> {F_ij / m_i, F_ji / m_j}, are added in this
+// sweep: Akinci's (sph/SurfaceTension.hpp, its normals prepared), which then needs no sweep
+// of its own (session 13: one pass over the list, its positions and its sums fewer,
+// benchmarks/results/throughput.md); nullptr with NoPairAccelerations: none.
+template <int Dim, bool ArtificialViscosity, bool LaminarViscosity = false, bool Corrected = false,
+          class SurfacePairs = NoPairAccelerations<Dim>>
 MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& neighbours,
                            const InteractionParameters& parameters,
                            const Eigen::Matrix<Real, Dim, 1>& bodyAcceleration,
                            const Eigen::Matrix<Real, Dim, 1>* wallVelocity = nullptr,
-                           const Eigen::Matrix<Real, Dim, Dim>* correction = nullptr) {
+                           const Eigen::Matrix<Real, Dim, Dim>* correction = nullptr,
+                           const SurfacePairs* surfacePairs = nullptr) {
     using Vector = Eigen::Matrix<Real, Dim, 1>;
     [[maybe_unused]] const Real nu = parameters.nu;
     [[maybe_unused]] const Real eta2 = Real(0.01) * parameters.h * parameters.h;
@@ -251,6 +263,13 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
             const Vector uij = ui - uj;
             sums.toI += (mass[j] * common) * uij;
             sums.toJ -= (mass[i] * common) * uij;
+        }
+        if constexpr (!std::is_same_v<SurfacePairs, NoPairAccelerations<Dim>>) {
+            if (fluidI && fluidJ) {
+                const PairTerms<Vector> surface = surfacePairs->pairAccelerations(particles, i, j, rij);
+                sums.toI += surface.toI;
+                sums.toJ += surface.toJ;
+            }
         }
         return sums;
     };

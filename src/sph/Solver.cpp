@@ -484,23 +484,32 @@ private:
         // (the densities have changed since any density sweep used it). A function of the
         // state alone, so that a restart computes the same L as the uninterrupted run.
         if (correctedPressureGradient_) updateGradientCorrection();
-        const auto sweep = [&]<bool Artificial, bool Laminar>() {
-            if (correctedPressureGradient_)
-                return accelerations<Dim, Artificial, Laminar, true>(particles_, neighbours_, parameters_,
-                                                                     bodyAcceleration_, wallVelocity,
-                                                                     gradientCorrection_.data());
-            return accelerations<Dim, Artificial, Laminar>(particles_, neighbours_, parameters_, bodyAcceleration_,
-                                                           wallVelocity);
+        // Akinci's surface tension without wetting: its normals' pre-pass, then its pair term
+        // inside the momentum sweep (one pass over the list fewer; session 13 in
+        // benchmarks/results/throughput.md). A run without it gets the sweep of no surface term.
+        const AkinciSurfaceTension<Dim>* surfacePairs =
+            surface_.enabled() ? surface_.preparedForMomentumSweep(particles_, neighbours_) : nullptr;
+        const auto withSurface = [&](const auto* surfaceTerm) {
+            const auto sweep = [&]<bool Artificial, bool Laminar>() {
+                if (correctedPressureGradient_)
+                    return accelerations<Dim, Artificial, Laminar, true>(particles_, neighbours_, parameters_,
+                                                                         bodyAcceleration_, wallVelocity,
+                                                                         gradientCorrection_.data(), surfaceTerm);
+                return accelerations<Dim, Artificial, Laminar>(particles_, neighbours_, parameters_,
+                                                               bodyAcceleration_, wallVelocity, nullptr, surfaceTerm);
+            };
+            const bool artificial = parameters_.artificialAlpha > 0;
+            return laminarViscosity_ ? (artificial ? sweep.template operator()<true, true>()
+                                                   : sweep.template operator()<false, true>())
+                                     : (artificial ? sweep.template operator()<true, false>()
+                                                   : sweep.template operator()<false, false>());
         };
-        const bool artificial = parameters_.artificialAlpha > 0;
-        const MotionBounds bounds = laminarViscosity_ ? (artificial ? sweep.template operator()<true, true>()
-                                                                    : sweep.template operator()<false, true>())
-                                                      : (artificial ? sweep.template operator()<true, false>()
-                                                                    : sweep.template operator()<false, false>());
+        const MotionBounds bounds =
+            surfacePairs ? withSurface(surfacePairs) : withSurface(static_cast<const NoPairAccelerations<Dim>*>(nullptr));
         maxAcceleration_ = bounds.maxAcceleration;
-        // Surface tension (sph/SurfaceForces.hpp): a sweep of its own, run only when a model
-        // is on; it adds F / m to the accelerations.
-        if (surface_.active())
+        // The other surface models, and wetting (sph/SurfaceForces.hpp): a sweep of their own,
+        // run only when one is on; it adds F / m to the accelerations.
+        if (surface_.active() && !surfacePairs)
             maxAcceleration_ =
                 surface_.addTo(particles_, surface_.needsBothSidesList() ? bothSidesNeighbours_ : neighbours_);
         if (shifting_)

@@ -2,7 +2,9 @@
 // The run's surface-tension model, chosen by constant/surfaceProperties (SurfaceSettings.hpp),
 // with its coefficient in the model's units and sigma in N/m (given, or its equivalent
 // through the continuum relation), for the solver: one call per force evaluation, after the
-// momentum sweep, and the lines of the log that say what is used and where it came from.
+// momentum sweep (or, for Akinci's model without wetting, its pair term in that sweep:
+// preparedForMomentumSweep), and the lines of the log that say what is used and where it
+// came from.
 
 #include "core/Real.hpp"
 #include "sph/AdhesionSetup.hpp"  // wetting (issue 5): adhesion per wall group
@@ -133,6 +135,18 @@ public:
                 else return !PairSurfaceModel<Model, Dim>;
             },
             model_);
+    }
+
+    // Akinci's model without wetting, its normals prepared for these positions and densities:
+    // the solver then adds its pair accelerations in the momentum sweep (sph/Interaction.hpp,
+    // `surfacePairs`) and does not call addTo. nullptr for every other model, and with
+    // adhesion (its wall pairs belong to the sweep of addTo).
+    const AkinciSurfaceTension<Dim>* preparedForMomentumSweep(const ParticleSet<Dim>& particles,
+                                                              const NeighbourList& neighbours) {
+        auto* akinci = std::get_if<AkinciSurfaceTension<Dim>>(&model_);
+        if (!akinci || adhesion_ || needsBothSidesList()) return nullptr;
+        akinci->prepare(particles, neighbours);
+        return akinci;
     }
 
     // Adds F_i / m_i to the fluid's accelerations; returns the fluid's largest |a| after.

@@ -177,20 +177,33 @@ struct AkinciSurfaceTension {
         for (Vector& n : normal) n *= scale;
     }
 
-    // F_ij and F_ji of the fluid pair (i, j): K_ij is symmetric, the curvature term changes
-    // sign with n_i - n_j and the cohesion with r_ij; each side keeps its own mass.
-    PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+    // F_ij / m_i and F_ji / m_j of the fluid pair (i, j), the accelerations the momentum
+    // sweep adds (sph/Interaction.hpp, `surfacePairs`): K_ij is symmetric, the curvature term
+    // changes sign with n_i - n_j and the cohesion with r_ij.
+    // One square root and one division a pair: K_ij and the cohesion's 1 / r share it,
+    //   gamma K_ij = 2 gamma rho0 r q,  gamma K_ij C(r) / r = 2 gamma rho0 C(r) q,
+    //   q = 1 / ((rho_i + rho_j) r);
+    // r = 0 (coincident particles) keeps K alone.
+    PairTerms<Vector> pairAccelerations(const ParticleSet<Dim>& p, std::size_t i, std::size_t j,
+                                        const Vector& rij) const {
         const Real r = rij.norm();
-        const Real K = Real(2) * rho0 / (p.density[i] + p.density[j]);
+        const Real densitySum = p.density[i] + p.density[j];
         const Vector difference = normal[i] - normal[j];
-        Vector toI = -gamma * p.mass[i] * difference;
-        Vector toJ = gamma * p.mass[j] * difference;
-        if (r > Real(0)) {
-            const Real cohesionOverR = cohesion.value(r) / r;
-            toI -= (gamma * p.mass[i] * p.mass[j] * cohesionOverR) * rij;
-            toJ += (gamma * p.mass[j] * p.mass[i] * cohesionOverR) * rij;
+        if (!(r > Real(0))) {
+            const Real gammaK = Real(2) * gamma * rho0 / densitySum;
+            return {-gammaK * difference, gammaK * difference};
         }
-        return {K * toI, K * toJ};
+        const Real scale = Real(2) * gamma * rho0 / (densitySum * r);
+        const Real gammaK = scale * r;
+        const Real cohesionTerm = scale * cohesion.value(r);  // gamma K_ij C / r
+        return {-gammaK * difference - (cohesionTerm * p.mass[j]) * rij,
+                gammaK * difference + (cohesionTerm * p.mass[i]) * rij};
+    }
+
+    // F_ij and F_ji: each side's acceleration times its own mass.
+    PairTerms<Vector> pairTerms(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {
+        const PairTerms<Vector> a = pairAccelerations(p, i, j, rij);
+        return {p.mass[i] * a.toI, p.mass[j] * a.toJ};
     }
 
     Vector pairForce(const ParticleSet<Dim>& p, std::size_t i, std::size_t j, const Vector& rij) const {

@@ -7,8 +7,8 @@
 //    density-diffusion model and both wall models, momentum (artificial and laminar
 //    viscosity), the generalized-wall extrapolation, summation density, shifting, the
 //    renormalised gradient, the wall-crossing count, and the pair surface forces (Akinci's
-//    normals and force, the pairwise cohesion, Akinci's adhesion to the walls, the csf
-//    curvature; not with
+//    normals and force, also as a term of the momentum sweep, the pairwise cohesion,
+//    Akinci's adhesion to the walls, the csf curvature; not with
 //    ghosts, which surface tension does not run with). Tolerance: the largest difference
 //    over the particles, at most 1e-12 of the largest magnitude of that rate (the sums hold
 //    the same terms in another order; round-off is ~1e-16 of a term times ~30 terms). In
@@ -294,6 +294,23 @@ void expectSameRates(Cloud<Dim>& cloud) {
     surfaceFor(pairwise, false, "pairwise");
     surfaceFor(akinciA, true, "akinci with adhesion");
     surfaceFor(noCohesion, true, "adhesion alone");
+    // Akinci's pair term inside the momentum sweep (the solver's path without wetting,
+    // Interaction.hpp `surfacePairs`): the accelerations and largest |a| of the momentum
+    // sweep followed by the model's own sweep, over either storage (the same terms, summed
+    // in another order); the surface term is a real part of them.
+    for (const NeighbourList* list : {&cloud.once, &cloud.bothSides}) {
+        ParticleSet<Dim> momentumOnly = cloud.particles, separate = cloud.particles, fused = cloud.particles;
+        accelerations<Dim, true, true>(momentumOnly, *list, parameters, gravity, viscousVelocity.data());
+        accelerations<Dim, true, true>(separate, *list, parameters, gravity, viscousVelocity.data());
+        const double largestSeparate = addSurfaceForces(separate, *list, akinciA);
+        const double largestFused = accelerations<Dim, true, true>(fused, *list, parameters, gravity,
+                                                                   viscousVelocity.data(), nullptr, &akinciA)
+                                        .maxAcceleration;
+        EXPECT_LE(relativeDifference(fused.acceleration, separate.acceleration, n), tolerance)
+            << "akinci in the momentum sweep";
+        EXPECT_NEAR(largestFused, largestSeparate, tolerance * largestSeparate);
+        EXPECT_GT(relativeDifference(momentumOnly.acceleration, separate.acceleration, n), 1e-3);
+    }
     // csf: its curvature pass (a pair sweep) and so its force, which reads no list.
     ContinuumSurfaceForce<Dim> csfA(0.07, cloud.kernel.h), csfB = csfA;
     csfA.prepare(cloud.particles, cloud.once);
