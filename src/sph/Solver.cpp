@@ -487,8 +487,7 @@ private:
         // Akinci's surface tension without wetting: its normals' pre-pass, then its pair term
         // inside the momentum sweep (one pass over the list fewer; session 13 in
         // benchmarks/results/throughput.md). A run without it gets the sweep of no surface term.
-        const AkinciSurfaceTension<Dim>* surfacePairs =
-            surface_.enabled() ? surface_.preparedForMomentumSweep(particles_, neighbours_) : nullptr;
+        const AkinciSurfaceTension<Dim>* surfacePairs = surface_.preparedForMomentumSweep(particles_, neighbours_);
         const auto withSurface = [&](const auto* surfaceTerm) {
             const auto sweep = [&]<bool Artificial, bool Laminar>() {
                 if (correctedPressureGradient_)
