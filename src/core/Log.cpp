@@ -52,9 +52,10 @@ BannerFacts currentBannerFacts(const std::string& commandLine,
     const char* mode = "debug";
 #endif
     // The precision of the particle data (cmake -DMENISCUS_REAL, core/Real.hpp) and the
-    // neighbour search's instructions (core/VectorInstructions.hpp): which build ran.
+    // instructions of the neighbour search and of the vectorised sweep rows
+    // (core/VectorInstructions.hpp): which build ran.
     facts.build = facts.version + " (" + compilerName() + ", " + mode + ", particle data " + realName +
-                  ", search " + searchInstructions() + ")";
+                  ", search " + searchInstructions() + ", Akinci sweep " + sweepInstructions() + ")";
     facts.exec = commandLine;
 
     const std::time_t now = std::time(nullptr);

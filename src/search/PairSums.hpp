@@ -51,24 +51,24 @@ const T* perParticleValues(const NeighbourList& list, std::size_t particleCount,
     return values;
 }
 
-template <class T, class NeedsRow, class Pair, class Finish>
-Real sumOverPairs(const NeighbourList& list, const T& zero, NeedsRow&& needsRow,
-                  Pair&& pair, Finish&& finish) {
-    const std::size_t rows = list.size();
+// Where a row of a pair-once sweep adds the terms of its pairs' other particles: this
+// thread's copy of the sums, own[j - first] for particle j (every j of the thread's rows
+// lies in [first, first + its length): NeighbourList::touchedParticles).
+template <class T>
+struct PairSink {
+    T* own;
+    std::uint32_t first;
+    void add(std::uint32_t j, const T& term) const { own[j - first] += term; }
+};
+
+// The pair-once sweep a row at a time: row(i, neighbours, sink) -> the sum of particle i's
+// terms over its row, the other particles' terms added through sink. sumOverPairs gives it
+// the scalar row of a pair function; a sweep may give a row written for vector registers
+// instead (sph/AkinciMomentumRowAvx512.hpp). The copies, their partition and the totals are
+// this function's alone, whichever row runs. Returns the max of finish, as sumOverPairs.
+template <class T, class Row, class Finish>
+Real sumOverRowsOnce(const NeighbourList& list, const T& zero, Row&& row, Finish&& finish) {
     Real largest = 0;
-    if (!list.eachPairOnce()) {
-#pragma omp parallel for schedule(dynamic, NeighbourList::blockSize) reduction(max : largest)
-        for (std::size_t i = 0; i < rows; ++i) {
-            T sum = zero;
-            if (needsRow(i)) {
-                const NeighbourList::Neighbours neighbours = list.of(i);
-                for (std::uint32_t k = 0; k < neighbours.count; ++k)
-                    sum += pair(i, neighbours.index[k], neighbours.weight[k]).toI;
-            }
-            largest = std::max(largest, Real(finish(i, sum)));
-        }
-        return largest;
-    }
     // Each thread's copy spans only the particles it touches (NeighbourList::touchedParticles:
     // its rows and a few rows of cells beyond, in cell order), one after the other in the
     // list's scratch: about n values in all for any thread count, not n a thread (3D dam
@@ -99,15 +99,9 @@ Real sumOverPairs(const NeighbourList& list, const T& zero, NeedsRow&& needsRow,
         // gives the same bits (with dynamic the copies' rounding changed from run to run),
         // and each thread reads the rows it built (NeighbourList::threadRows).
         const NeighbourList::RowRange ownRows = list.threadRows(thread, team);
+        const PairSink<T> sink{own, static_cast<std::uint32_t>(touched.first)};
         for (std::size_t i = ownRows.first; i < ownRows.last; ++i) {
-            T sumI = zero;
-            const NeighbourList::Neighbours neighbours = list.of(i);
-            for (std::uint32_t k = 0; k < neighbours.count; ++k) {
-                const std::uint32_t j = neighbours.index[k];
-                const PairTerms<T> terms = pair(i, j, neighbours.weight[k]);
-                sumI += terms.toI;
-                own[j - touched.first] += terms.toJ;
-            }
+            const T sumI = row(i, list.of(i), sink);
             own[i - touched.first] += sumI;
         }
 #pragma omp barrier
@@ -123,6 +117,39 @@ Real sumOverPairs(const NeighbourList& list, const T& zero, NeedsRow&& needsRow,
         }
     }
     return largest;
+}
+
+template <class T, class NeedsRow, class Pair, class Finish>
+Real sumOverPairs(const NeighbourList& list, const T& zero, NeedsRow&& needsRow,
+                  Pair&& pair, Finish&& finish) {
+    const std::size_t rows = list.size();
+    Real largest = 0;
+    if (!list.eachPairOnce()) {
+#pragma omp parallel for schedule(dynamic, NeighbourList::blockSize) reduction(max : largest)
+        for (std::size_t i = 0; i < rows; ++i) {
+            T sum = zero;
+            if (needsRow(i)) {
+                const NeighbourList::Neighbours neighbours = list.of(i);
+                for (std::uint32_t k = 0; k < neighbours.count; ++k)
+                    sum += pair(i, neighbours.index[k], neighbours.weight[k]).toI;
+            }
+            largest = std::max(largest, Real(finish(i, sum)));
+        }
+        return largest;
+    }
+    // The pair-once storage: each row's pairs one at a time (the scalar row of sumOverRowsOnce).
+    return sumOverRowsOnce(list, zero,
+                           [&](std::size_t i, const NeighbourList::Neighbours& neighbours, PairSink<T> sink) {
+                               T sumI = zero;
+                               for (std::uint32_t k = 0; k < neighbours.count; ++k) {
+                                   const std::uint32_t j = neighbours.index[k];
+                                   const PairTerms<T> terms = pair(i, j, neighbours.weight[k]);
+                                   sumI += terms.toI;
+                                   sink.add(j, terms.toJ);
+                               }
+                               return sumI;
+                           },
+                           finish);
 }
 
 }  // namespace meniscus

@@ -6,17 +6,21 @@
 // template parameters: a run pays only for what it uses.
 
 #include "core/Real.hpp"
+#include "core/VectorInstructions.hpp"
 #include "particles/ParticleSet.hpp"
 #include "search/NeighbourList.hpp"
 #include "search/PairSums.hpp"
+#include "sph/AkinciMomentumRowAvx512.hpp"
 #include "sph/DensityDiffusion.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/KernelCorrection.hpp"  // correctedGradient
 #include "sph/Kernels.hpp"           // gradientWeight
+#include "sph/SurfaceTension.hpp"    // AkinciSurfaceTension: its vector row
 #include "sph/WallDensity.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 #include <vector>
 
@@ -275,15 +279,50 @@ MotionBounds accelerations(ParticleSet<Dim>& particles, const NeighbourList& nei
     };
     // The maximum is taken here, while the values are in cache, instead of in a pass of its own.
     const auto fluid = [&](std::size_t i) { return isFluid[i] != 0; };
-    const Real maxAcceleration2 =
-        sumOverPairs(neighbours, Vector::Zero().eval(), fluid, pair, [&](std::size_t i, const Vector& sum) {
-            if (!isFluid[i]) {
-                acceleration[i].setZero();
-                return Real(0);
-            }
-            acceleration[i] = sum + bodyAcceleration;
-            return acceleration[i].squaredNorm();
-        });
+    const auto finish = [&](std::size_t i, const Vector& sum) {
+        if (!isFluid[i]) {
+            acceleration[i].setZero();
+            return Real(0);
+        }
+        acceleration[i] = sum + bodyAcceleration;
+        return acceleration[i].squaredNorm();
+    };
+#if MENISCUS_SWEEP_AVX512
+    // Akinci's fused sweep eight pairs at a time (sph/AkinciMomentumRowAvx512.hpp) where the
+    // vector row covers the run: laminar viscosity, no correction, a pair-once list of fluid
+    // particles only (no walls, no periodic ghosts), as cubeToSphere3D and the free drops.
+    if constexpr (std::is_same_v<SurfacePairs, AkinciSurfaceTension<Dim>> && LaminarViscosity && !ArtificialViscosity &&
+                  !Corrected) {
+        const std::size_t n = particles.size();
+        if (surfacePairs && neighbours.eachPairOnce() && neighbours.size() == n &&
+            std::memchr(isFluid, 0, n) == nullptr) {
+            AkinciMomentumRowInputs inputs;
+            inputs.position = position->data();
+            inputs.velocity = velocity->data();
+            inputs.normal = surfacePairs->normal.data()->data();
+            inputs.mass = mass;
+            inputs.density = density;
+            static_assert(sizeof(ParticleTerms) % sizeof(double) == 0);
+            inputs.pressureTerm = &terms->pressureTerm;
+            inputs.inverseDensity = &terms->inverseDensity;
+            inputs.termStride = static_cast<int>(sizeof(ParticleTerms) / sizeof(double));
+            inputs.nu = nu;
+            inputs.laminarEta2 = laminarEta2;
+            inputs.twoGammaRho0 = 2 * surfacePairs->gamma * surfacePairs->rho0;
+            inputs.cohesionSupport = surfacePairs->cohesion.supportRadius;
+            inputs.cohesionConstant = surfacePairs->cohesion.constant;
+            inputs.cohesionOffset = surfacePairs->cohesion.offset;
+            const Real largest = sumOverRowsOnce(
+                neighbours, Vector::Zero().eval(),
+                [&](std::size_t i, const NeighbourList::Neighbours& row, const PairSink<Vector>& sink) {
+                    return akinciMomentumRowAvx512<Dim>(i, row, inputs, sink);
+                },
+                finish);
+            return {std::sqrt(largest)};
+        }
+    }
+#endif
+    const Real maxAcceleration2 = sumOverPairs(neighbours, Vector::Zero().eval(), fluid, pair, finish);
     return {std::sqrt(maxAcceleration2)};
 }
 

@@ -7,7 +7,8 @@
 //    density-diffusion model and both wall models, momentum (artificial and laminar
 //    viscosity), the generalized-wall extrapolation, summation density, shifting, the
 //    renormalised gradient, the wall-crossing count, and the pair surface forces (Akinci's
-//    normals and force, also as a term of the momentum sweep, the pairwise cohesion,
+//    normals and force, also as a term of the momentum sweep, on fluid alone too, where
+//    the pair-once list takes the term's AVX-512 row; the pairwise cohesion,
 //    Akinci's adhesion to the walls, the csf curvature; not with
 //    ghosts, which surface tension does not run with). Tolerance: the largest difference
 //    over the particles, at most 1e-12 of the largest magnitude of that rate (the sums hold
@@ -57,12 +58,14 @@ double magnitude(const T& value) {
     else return value.norm();
 }
 
-// max_i |a_i - b_i| / max_i |b_i| over the first n entries.
+// max_i |a_i - b_i| / max_i |b_i| over the first n entries; NaN if a difference is NaN
+// (std::max would drop it, and the comparison with the tolerance pass).
 template <class T>
 double relativeDifference(const std::vector<T>& a, const std::vector<T>& b, std::size_t n) {
     double difference = 0, scale = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        difference = std::max(difference, magnitude(T(a[i] - b[i])));
+        const double d = magnitude(T(a[i] - b[i]));
+        difference = std::isnan(d) || std::isnan(difference) ? std::nan("") : std::max(difference, d);
         scale = std::max(scale, magnitude(b[i]));
     }
     return scale > 0 ? difference / scale : difference;
@@ -81,10 +84,10 @@ struct Cloud {
     NeighbourList bothSides, once;
     std::size_t rows = 0;
 
-    explicit Cloud(int side, std::array<bool, Dim> periodic = {}) {
+    // wallLayers 0: fluid alone (a free drop).
+    explicit Cloud(int side, std::array<bool, Dim> periodic = {}, int wallLayers = 3) {
         std::mt19937 random(42);
         std::uniform_real_distribution<double> unit(-1.0, 1.0);
-        const int wallLayers = 3;
         std::array<int, 3> low{}, high{};
         for (int d = 0; d < 3; ++d) {
             low[static_cast<std::size_t>(d)] = d < Dim && !periodic[static_cast<std::size_t>(std::min(d, Dim - 1))] ? -wallLayers : 0;
@@ -321,6 +324,39 @@ void expectSameRates(Cloud<Dim>& cloud) {
     EXPECT_LE(relativeDifference(csfA.curvature, csfB.curvature, n), tolerance) << "csf curvature";
 }
 
+// Akinci's fused momentum sweep on fluid alone (no walls, no ghosts: the configuration in
+// which the pair-once list takes the vector row of sph/AkinciMomentumRowAvx512.hpp, where it
+// is compiled), laminar viscosity without artificial viscosity, against the momentum sweep
+// and the model's own sweep over the two-sided list (scalar pairs).
+template <int Dim>
+void expectSameAkinciMomentumOnFluidAlone(Cloud<Dim>& cloud) {
+    using Vector = RealVector<Dim>;
+    const std::size_t n = cloud.particles.size();
+    ASSERT_EQ(std::count(cloud.particles.isFluid.begin(), cloud.particles.isFluid.end(), 1), static_cast<long>(n));
+    InteractionParameters parameters;
+    parameters.h = cloud.kernel.h;
+    parameters.c0 = cloud.eos.c0;
+    parameters.nu = 1e-3;
+    parameters.laminarEta2 = 0.01 * parameters.h * parameters.h;
+    const Vector gravity = Vector::Zero();
+    AkinciSurfaceTension<Dim> akinciOnce(2.0, rho0, cloud.kernel.support()), akinciBoth = akinciOnce;
+    akinciOnce.prepare(cloud.particles, cloud.once);
+    akinciBoth.prepare(cloud.particles, cloud.bothSides);
+    ParticleSet<Dim> fused = cloud.particles, separate = cloud.particles, momentumOnly = cloud.particles;
+    const double largestFused =
+        accelerations<Dim, false, true, false, AkinciSurfaceTension<Dim>>(fused, cloud.once, parameters, gravity,
+                                                                          nullptr, nullptr, &akinciOnce)
+            .maxAcceleration;
+    accelerations<Dim, false, true>(separate, cloud.bothSides, parameters, gravity);
+    accelerations<Dim, false, true>(momentumOnly, cloud.bothSides, parameters, gravity);
+    const double largestSeparate = addSurfaceForces(separate, cloud.bothSides, akinciBoth);
+    EXPECT_LE(relativeDifference(fused.acceleration, separate.acceleration, n), tolerance)
+        << "akinci in the momentum sweep, fluid alone";
+    EXPECT_NEAR(largestFused, largestSeparate, tolerance * largestSeparate);
+    EXPECT_GT(relativeDifference(momentumOnly.acceleration, separate.acceleration, n), 1e-3);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(fused.acceleration[i].allFinite()) << i;
+}
+
 class HalfNeighbourList : public ::testing::TestWithParam<int> {
 protected:
     void SetUp() override {
@@ -339,6 +375,16 @@ TEST_P(HalfNeighbourList, SameRatesAsBothSides2D) {
 TEST_P(HalfNeighbourList, SameRatesAsBothSides3D) {
     Cloud<3> cloud(9);
     expectSameRates(cloud);
+}
+
+TEST_P(HalfNeighbourList, AkinciMomentumSweepOnFluidAlone2D) {
+    Cloud<2> cloud(24, {}, 0);
+    expectSameAkinciMomentumOnFluidAlone(cloud);
+}
+
+TEST_P(HalfNeighbourList, AkinciMomentumSweepOnFluidAlone3D) {
+    Cloud<3> cloud(9, {}, 0);
+    expectSameAkinciMomentumOnFluidAlone(cloud);
 }
 
 TEST_P(HalfNeighbourList, SameRatesAsBothSidesWithPeriodicGhosts) {
