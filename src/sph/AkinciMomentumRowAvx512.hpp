@@ -44,6 +44,12 @@ struct AkinciMomentumRowInputs {
     double cohesionSupport = 0, cohesionConstant = 0, cohesionOffset = 0;  // AkinciCohesionKernel
 };
 
+// j Dim in each lane: where particle j's Dim coordinates (or sums) start.
+template <int Dim>
+inline __m256i timesDim(__m256i j) {
+    return Dim == 2 ? _mm256_slli_epi32(j, 1) : _mm256_add_epi32(_mm256_slli_epi32(j, 1), j);
+}
+
 // Particle i's acceleration summed over its row; the pairs' terms for the other particles
 // added through sink.
 template <int Dim>
@@ -80,8 +86,7 @@ inline Eigen::Matrix<double, Dim, 1> akinciMomentumRowAvx512(std::size_t i, cons
         // which -Wmaybe-uninitialized reports.)
         const __m256i j = _mm256_maskz_loadu_epi32(lanes, row.index + k);
         const __m512d F = _mm512_maskz_cvtps_pd(0xff, _mm256_maskz_loadu_ps(lanes, row.weight + k));
-        const __m256i coordinate =
-            Dim == 2 ? _mm256_slli_epi32(j, 1) : _mm256_add_epi32(_mm256_slli_epi32(j, 1), j);
+        const __m256i coordinate = timesDim<Dim>(j);
         __m512d rij[Dim], uij[Dim], nij[Dim];
         __m512d r2 = zero;
         for (int d = 0; d < Dim; ++d) {
@@ -115,21 +120,19 @@ inline Eigen::Matrix<double, Dim, 1> akinciMomentumRowAvx512(std::size_t i, cons
         const __m512d cohesionOverR = _mm512_maskz_div_pd(inside, _mm512_mul_pd(cohesionConstant, bracket), r);
         const __m512d cohesion = _mm512_mul_pd(gammaK, cohesionOverR);  // gamma K C(r) / r
         // The radial factors of r_ij for each side, and those of u_ij and n_i - n_j.
-        const __m512d radialI = _mm512_mul_pd(massJ, _mm512_add_pd(pressureFactor, cohesion));
-        const __m512d radialJ = _mm512_mul_pd(massI, _mm512_add_pd(pressureFactor, cohesion));
+        const __m512d radial = _mm512_add_pd(pressureFactor, cohesion);
+        const __m512d radialI = _mm512_mul_pd(massJ, radial);
+        const __m512d radialJ = _mm512_mul_pd(massI, radial);
         const __m512d viscousI = _mm512_mul_pd(massJ, laminar);
         const __m512d viscousJ = _mm512_mul_pd(massI, laminar);
         // j's sum in the thread's copy: Dim doubles at (j - first) Dim. (Adding the eight j's
         // terms with plain loads and stores instead ran as fast: session 14.)
-        const __m256i slot = _mm256_sub_epi32(j, first);
-        const __m256i ownSlot =
-            Dim == 2 ? _mm256_slli_epi32(slot, 1) : _mm256_add_epi32(_mm256_slli_epi32(slot, 1), slot);
+        const __m256i ownSlot = timesDim<Dim>(_mm256_sub_epi32(j, first));
         for (int d = 0; d < Dim; ++d) {
             // toI = -radialI r - gammaK n + viscousI u; toJ = radialJ r + gammaK n - viscousJ u.
-            const __m512d toI = _mm512_fmsub_pd(viscousI, uij[d],
-                                                _mm512_fmadd_pd(radialI, rij[d], _mm512_mul_pd(gammaK, nij[d])));
-            const __m512d toJ = _mm512_fnmadd_pd(viscousJ, uij[d],
-                                                 _mm512_fmadd_pd(radialJ, rij[d], _mm512_mul_pd(gammaK, nij[d])));
+            const __m512d curvature = _mm512_mul_pd(gammaK, nij[d]);
+            const __m512d toI = _mm512_fmsub_pd(viscousI, uij[d], _mm512_fmadd_pd(radialI, rij[d], curvature));
+            const __m512d toJ = _mm512_fnmadd_pd(viscousJ, uij[d], _mm512_fmadd_pd(radialJ, rij[d], curvature));
             sumI[d] = _mm512_mask_add_pd(sumI[d], lanes, sumI[d], toI);
             const __m512d sumJ = _mm512_mask_i32gather_pd(zero, lanes, ownSlot, own + d, 8);
             _mm512_mask_i32scatter_pd(own + d, lanes, ownSlot, _mm512_add_pd(sumJ, toJ), 8);
