@@ -21,7 +21,9 @@
 # applications. Each run starts from the generated hydrostatic column with a fixed time step
 # (about half the Courant limit) for a fixed number of steps, no function objects and one
 # write at the end; the rate is the solver's own `Run:` line (particles x steps / wall time,
-# the final write included). CPU time is printed too: on a shared machine the wall-clock
+# the final write included), with the solver's own thread policy (passive waiting with a
+# short spin, src/core/ThreadPolicy.hpp) unless OMP_WAIT_POLICY is set in the environment.
+# CPU time is printed too: on a shared machine the wall-clock
 # rate depends on the other processes, so look at the load average printed with each row.
 # Writes a Markdown table to benchmarks/results/throughput.md (or -out) and prints it.
 set -euo pipefail
@@ -105,7 +107,7 @@ print('%.3g' % (0.5 * 0.2 * 1.3 * $spacing / c0))")
             results=()   # "rate cpuRate bytes run" per repetition
             for run in $(seq "$repeat"); do
                 (cd "$dir" && find . -maxdepth 1 -name '[0-9]*' ! -name 0 -exec rm -rf {} + && rm -rf VTK postProcessing)
-                ( cd "$dir" && OMP_NUM_THREADS=$threads OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} \
+                ( cd "$dir" && OMP_NUM_THREADS=$threads \
                     /usr/bin/time -f "%U %S %M" -o time.txt meniscus -noFunctionObjects > log.meniscus.$threads.$run 2>&1 )
                 log="$dir/log.meniscus.$threads.$run"
                 particles=$(sed -n 's/^Particles: \([0-9]*\).*/\1/p' "$log")

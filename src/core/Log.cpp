@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 
 namespace meniscus {
@@ -73,6 +74,12 @@ BannerFacts currentBannerFacts(const std::string& commandLine,
     facts.caseDir = caseDir.string();
     facts.nProcs = 1;
     facts.ompThreads = omp_get_max_threads();
+    for (const char* variable : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"}) {
+        if (const char* value = std::getenv(variable)) {
+            if (!facts.threadWait.empty()) facts.threadWait += ", ";
+            facts.threadWait += std::string(variable) + '=' + value;
+        }
+    }
     return facts;
 }
 
@@ -91,7 +98,8 @@ std::string bannerText(const BannerFacts& facts) {
     out += "PID    : " + std::to_string(facts.pid) + '\n';
     out += "Case   : " + facts.caseDir + '\n';
     out += "nProcs : " + std::to_string(facts.nProcs) + '\n';
-    out += "Threads: " + std::to_string(facts.ompThreads) + " (OpenMP)\n";
+    out += "Threads: " + std::to_string(facts.ompThreads) + " (OpenMP" +
+           (facts.threadWait.empty() ? std::string() : "; " + facts.threadWait) + ")\n";
     out += "\n//";
     for (std::size_t i = 0; i < (bannerWidth - 5) / 2; ++i) out += " *";
     out += " //\n\n";

@@ -21,6 +21,9 @@ struct BannerFacts {
     std::string caseDir;      // absolute
     int nProcs = 1;           // MPI ranks; 1 until Meniscus runs in parallel
     int ompThreads = 1;
+    // How idle threads wait, as the OpenMP runtime was told (core/ThreadPolicy.hpp):
+    // "OMP_WAIT_POLICY=passive, GOMP_SPINCOUNT=300"; empty when neither is set.
+    std::string threadWait;
 };
 
 // The facts for this process now: date, time, host, PID, OpenMP threads.

@@ -35,6 +35,13 @@ void restoreMaskOfAllPlaces() {
 void usePassiveThreadWaitUnlessSet(char* argv[]) {
     if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
     if (setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
+    // A short spin before sleeping (GNU libgomp; other runtimes ignore the variable): 300
+    // rounds of its wait loop, about 4 us here, catch the next parallel region of a step when
+    // the serial code between two is shorter, without the sleep and wake-up (about 16 us a
+    // region on this machine). 2D dam break at 100k on 2 threads: +1.3% idle, -1% (within
+    // the spread) with a core taken; 1000 rounds lost 4.5% with a core taken
+    // (benchmarks/results/throughput.md, session 15).
+    setenv("GOMP_SPINCOUNT", "300", 0);
     restoreMaskOfAllPlaces();
     execv("/proc/self/exe", argv);
     // execv returns only on failure: run on, with the runtime's default policy.

@@ -8,8 +8,9 @@
 
 namespace meniscus {
 
-// If OMP_WAIT_POLICY is unset, sets it to passive and re-executes the program with the
-// same arguments (once; on failure it carries on with the default policy).
+// If OMP_WAIT_POLICY is unset, sets it to passive (with GOMP_SPINCOUNT=300 unless that is
+// set: a spin of a few microseconds before a thread sleeps) and re-executes the program with
+// the same arguments (once; on failure it carries on with the default policy).
 void usePassiveThreadWaitUnlessSet(char* argv[]);
 
 }  // namespace meniscus

@@ -76,24 +76,34 @@ Real sumOverRowsOnce(const NeighbourList& list, const T& zero, Row&& row, Finish
     // session 9).
     std::vector<std::size_t>& offsets = list.copyOffsets();
     T* copies = nullptr;
-#pragma omp parallel reduction(max : largest)
+    const auto placeCopies = [&](std::size_t team) {
+        offsets.assign(team + 1, 0);
+        for (std::size_t t = 0; t < team; ++t) {
+            const NeighbourList::RowRange range = list.touchedParticles(t, team);
+            offsets[t + 1] = offsets[t] + (range.last - range.first);
+        }
+        copies = list.scratch().template storage<T>(offsets[team]);
+    };
+    // Placed before the threads start, for the team they will be: one barrier fewer than a
+    // `single` inside (with the passive wait policy every barrier wakes a sleeping thread,
+    // about 10-15 us on this machine; benchmarks/results/throughput.md, session 15).
+    const std::size_t plannedTeam = static_cast<std::size_t>(omp_get_max_threads());
+    placeCopies(plannedTeam);
+#pragma omp parallel num_threads(plannedTeam) reduction(max : largest)
     {
         const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+        // Fewer threads than asked for (a nested region, OMP_DYNAMIC): every thread of the
+        // team takes this branch, so the `single` is met by all of them.
+        if (team != plannedTeam) {
 #pragma omp single
-        {
-            offsets.assign(team + 1, 0);
-            for (std::size_t t = 0; t < team; ++t) {
-                const NeighbourList::RowRange range = list.touchedParticles(t, team);
-                offsets[t + 1] = offsets[t] + (range.last - range.first);
-            }
-            copies = list.scratch().template storage<T>(offsets[team]);
-        }  // (a barrier: every thread sees the offsets and the storage)
+            placeCopies(team);
+        }
         const NeighbourList::RowRange touched = list.touchedParticles(thread, team);
-        // own[j - touched.first] is particle j's sum in this thread's copy.
+        // own[j - touched.first] is particle j's sum in this thread's copy. A thread clears,
+        // fills and adds only to its own copy, so no barrier stands between the three.
         T* const own = copies + offsets[thread];
         for (std::size_t i = touched.first; i < touched.last; ++i) new (own + (i - touched.first)) T(zero);
-#pragma omp barrier
         // The list's partition, not on demand: which thread's copy a term lands in then
         // depends only on the list and the thread count, so a rerun on as many threads
         // gives the same bits (with dynamic the copies' rounding changed from run to run),

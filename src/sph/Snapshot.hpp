@@ -40,6 +40,9 @@ struct Snapshot {
 
 // The first `count` particles (the real ones: periodic ghosts follow them and are never
 // written); all when count is 0.
+// In parallel, into the snapshot's arrays as they are (their capacity kept from the last
+// call): the output phase of a write is this copy and the files (benchmarks/results/
+// throughput.md, session 15: 2D dam break at 1M, 0.27 s on one thread).
 template <int Dim>
 void fillSnapshot(const ParticleSet<Dim>& particles, Snapshot& snapshot, std::size_t count = 0) {
     const std::size_t n = count > 0 ? count : particles.size();
@@ -47,26 +50,30 @@ void fillSnapshot(const ParticleSet<Dim>& particles, Snapshot& snapshot, std::si
     snapshot.position.resize(n);
     snapshot.velocity.resize(n);
     snapshot.acceleration.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        snapshot.position[i].setZero();
-        snapshot.velocity[i].setZero();
-        snapshot.acceleration[i].setZero();
-        snapshot.position[i].template head<Dim>() = toDouble(particles.position[i]);
-        snapshot.velocity[i].template head<Dim>() = toDouble(particles.velocity[i]);
-        snapshot.acceleration[i].template head<Dim>() = toDouble(particles.acceleration[i]);
-    }
     // The fields as the files keep them: Real converted to double (core/Real.hpp).
-    const auto first = [n](const auto& values) {
-        using Value = std::conditional_t<std::is_same_v<typename std::decay_t<decltype(values)>::value_type, Real>, double,
-                                         typename std::decay_t<decltype(values)>::value_type>;
-        return std::vector<Value>(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+    snapshot.density.resize(n);
+    snapshot.pressure.resize(n);
+    snapshot.mass.resize(n);
+    snapshot.group.resize(n);
+    snapshot.isFluid.resize(n);
+    snapshot.id.resize(n);
+    const auto threeComponents = [](const auto& x) {
+        Eigen::Vector3d y = Eigen::Vector3d::Zero();
+        y.template head<Dim>() = toDouble(x);
+        return y;
     };
-    snapshot.density = first(particles.density);
-    snapshot.pressure = first(particles.pressure);
-    snapshot.mass = first(particles.mass);
-    snapshot.group = first(particles.group);
-    snapshot.isFluid = first(particles.isFluid);
-    snapshot.id = first(particles.id);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        snapshot.position[i] = threeComponents(particles.position[i]);
+        snapshot.velocity[i] = threeComponents(particles.velocity[i]);
+        snapshot.acceleration[i] = threeComponents(particles.acceleration[i]);
+        snapshot.density[i] = particles.density[i];
+        snapshot.pressure[i] = particles.pressure[i];
+        snapshot.mass[i] = particles.mass[i];
+        snapshot.group[i] = particles.group[i];
+        snapshot.isFluid[i] = particles.isFluid[i];
+        snapshot.id[i] = particles.id[i];
+    }
 }
 
 // What the time loop tells its observers (the function objects) after each step. The

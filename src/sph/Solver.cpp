@@ -33,6 +33,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -435,12 +437,15 @@ private:
     void integrateDensity(const std::vector<Real>& start, const std::vector<Real>& rate, double deltaT) {
         const std::size_t n = realCount_;
         const Real rho0 = Real(settings_.transport.rho0), step = Real(deltaT);
-        const bool walls = !generalizedWall_;
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (particles_.isFluid[i]) particles_.density[i] = start[i] + step * rate[i];
-            else if (walls) particles_.density[i] = std::max(rho0, start[i] + step * rate[i]);
-        }
+        for (std::size_t i = 0; i < n; ++i) integrateDensityOf(i, start[i], rate[i], rho0, step);
+    }
+
+    // rho_i = start + step drho/dt for a fluid particle, and for a wall particle of dynamic
+    // walls, never below rho0 (generalized walls take theirs from the fluid instead).
+    void integrateDensityOf(std::size_t i, Real start, Real rate, Real rho0, Real step) {
+        if (particles_.isFluid[i]) particles_.density[i] = start + step * rate;
+        else if (!generalizedWall_) particles_.density[i] = std::max(rho0, start + step * rate);
     }
 
     void sumDensity() {
@@ -455,10 +460,14 @@ private:
         integrateDensity(particles_.density, particles_.densityRate, deltaT);
     }
 
-    void updateAccelerations() {
+    // `pressureUpToDate`: the caller has set p = p(rho) of every particle already (in a loop
+    // of its own over the particles: one start of the threads fewer).
+    void updateAccelerations(bool pressureUpToDate = false) {
         const std::size_t n = realCount_;
+        if (!pressureUpToDate) {
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) particles_.pressure[i] = eos_.pressure(particles_.density[i]);
+            for (std::size_t i = 0; i < n; ++i) particles_.pressure[i] = eos_.pressure(particles_.density[i]);
+        }
         refreshHalo();
         // Generalized walls: p_w and rho_w from the fluid's new pressure (Adami 2012, eqs.
         // 27-28), after the fluid's equation of state and before the force sweep reads them;
@@ -659,8 +668,15 @@ private:
             case Integrator::rk2: heunStep(deltaT, nextStep); break;
             case Integrator::predictorCorrector: predictorCorrectorStep(deltaT, nextStep); break;
         }
-        handleLeavingParticles(control_.time() + deltaT, nextStep);
-        inspectState(control_.time() + deltaT, nextStep);
+        // One loop over the particles for both checks where no particle left the domain (the
+        // usual step); else the removal first, then the inspection of what remains.
+        const StateScan scan = scanState(true);
+        if (scan.outside > 0) {
+            handleLeavingParticles(control_.time() + deltaT, nextStep, scan.outside);
+            inspectState(control_.time() + deltaT, nextStep);
+        } else {
+            judgeState(scan, control_.time() + deltaT, nextStep);
+        }
     }
 
     // symplectic: Stormer-Verlet (kick-drift-kick; Leimkuhler & Reich 2004, ch. 2), with the
@@ -702,12 +718,18 @@ private:
             start_.densityRate.swap(particles_.densityRate);
             particles_.densityRate.resize(particles_.size());
             computeDensityRates();
+            // The mean rate, the density and its pressure in one loop (each a start of the
+            // threads, about 15 us with the passive wait policy: benchmarks/results/throughput.md,
+            // session 15); the same operations as integrateDensity, then updateAccelerations.
+            const Real rho0 = Real(settings_.transport.rho0), step = Real(deltaT);
 #pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t i = 0; i < n; ++i) {
                 particles_.densityRate[i] = 0.5 * (start_.densityRate[i] + particles_.densityRate[i]);
-            integrateDensity(particles_.density, particles_.densityRate, deltaT);
+                integrateDensityOf(i, particles_.density[i], particles_.densityRate[i], rho0, step);
+                particles_.pressure[i] = eos_.pressure(particles_.density[i]);
+            }
         }
-        updateAccelerations();
+        updateAccelerations(/*pressureUpToDate=*/!summationDensity_);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
             if (particles_.isFluid[i]) particles_.velocity[i] += Real(half) * particles_.acceleration[i];
@@ -832,12 +854,22 @@ private:
     // within a few percent; the sound speed is chosen for 1%), or a fluid particle moves
     // faster than c0 (chosen at ten times the fastest expected flow). It then stops with the
     // last good state written (stopUnstable).
-    void inspectState(double time, long step) {
+    void inspectState(double time, long step) { judgeState(scanState(false), time, step); }
+
+    // What inspectState and handleLeavingParticles look at, in one loop over the particles:
+    // the particles with a bad state, the largest fluid speed, and (countOutside) the fluid
+    // particles outside the domain.
+    struct StateScan {
+        std::size_t bad = 0;
+        std::size_t outside = 0;
+        double largestSpeed2 = 0;
+    };
+    StateScan scanState(bool countOutside) const {
         const std::size_t n = realCount_;
         const double lowest = 0.5 * settings_.transport.rho0, highest = 1.5 * settings_.transport.rho0;
         double largestSpeed2 = 0;
-        std::size_t bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : largestSpeed2) reduction(+ : bad)
+        std::size_t bad = 0, outside = 0;
+#pragma omp parallel for schedule(static) reduction(max : largestSpeed2) reduction(+ : bad, outside)
         for (std::size_t i = 0; i < n; ++i) {
             const double rho = particles_.density[i];
             bool good = rho >= lowest && rho <= highest;  // false for NaN
@@ -845,11 +877,16 @@ private:
                 const double speed2 = particles_.velocity[i].squaredNorm();
                 good = good && particles_.position[i].allFinite() && std::isfinite(speed2);
                 if (good) largestSpeed2 = std::max(largestSpeed2, speed2);
+                if (countOutside) outside += isOutsideDomain(particles_.position[i]);
             }
             bad += !good;
         }
-        maxSpeed_ = std::sqrt(largestSpeed2);
-        if (bad > 0 || maxSpeed_ > eos_.c0) stopUnstable(time, step);
+        return {bad, outside, largestSpeed2};
+    }
+
+    void judgeState(const StateScan& scan, double time, long step) {
+        maxSpeed_ = std::sqrt(scan.largestSpeed2);
+        if (scan.bad > 0 || maxSpeed_ > eos_.c0) stopUnstable(time, step);
     }
 
     // The state at the last log line (or write) that passed inspectState, to write if the
@@ -915,12 +952,9 @@ private:
     // and rebuilds the neighbour list and the rates of the remaining state, as a restart from
     // the written state would (so a restart stays bit-exact): the symplectic scheme keeps its
     // a^n, which a restart reads back from dUdt.
-    void handleLeavingParticles(double time, long step) {
+    // `outside`: how many fluid particles are outside the domain (scanState), at least one.
+    void handleLeavingParticles(double time, long step, std::size_t outside) {
         const std::size_t n = realCount_;
-        std::size_t outside = 0;
-#pragma omp parallel for schedule(static) reduction(+ : outside)
-        for (std::size_t i = 0; i < n; ++i) outside += particles_.isFluid[i] && isOutsideDomain(particles_.position[i]);
-        if (outside == 0) return;
         std::size_t first = 0;
         while (!(particles_.isFluid[first] && isOutsideDomain(particles_.position[first]))) ++first;
         const auto text = [](const auto& x) {  // "(0.005 -0.02)"
@@ -997,14 +1031,30 @@ private:
         fieldOptions.precision = control_.settings().writePrecision;
         fieldOptions.location = name;
         TimeDirectoryWriter writer(options_.caseDir, name, fieldOptions);
-        writer.writeVector("positions", state.position);
-        writer.writeVector("U", state.velocity);
-        writer.writeScalar("rho", state.density);
-        writer.writeScalar("p", state.pressure);
-        writer.writeScalar("mass", state.mass);
-        writer.writeLabel("group", state.group);
-        writer.writeLabel("id", state.id);
-        if (integrator_ == Integrator::symplectic) writer.writeVector("dUdt", state.acceleration);
+        // The files are independent: the threads write them at once, the largest first (a
+        // write's time is mostly the kernel's copy of the bytes into the page cache). An error
+        // in one (disk full) is rethrown after the others finish, and nothing is committed.
+        std::vector<std::function<void()>> files = {
+            [&] { writer.writeVector("positions", state.position); },
+            [&] { writer.writeVector("U", state.velocity); },
+            [&] { writer.writeScalar("rho", state.density); },
+            [&] { writer.writeScalar("p", state.pressure); },
+            [&] { writer.writeScalar("mass", state.mass); },
+            [&] { writer.writeLabel("group", state.group); },
+            [&] { writer.writeLabel("id", state.id); }};
+        if (integrator_ == Integrator::symplectic)
+            files.insert(files.begin() + 2, [&] { writer.writeVector("dUdt", state.acceleration); });
+        std::vector<std::exception_ptr> errors(files.size());
+#pragma omp parallel for schedule(dynamic, 1)
+        for (std::size_t f = 0; f < files.size(); ++f) {
+            try {
+                files[f]();
+            } catch (...) {
+                errors[f] = std::current_exception();
+            }
+        }
+        for (const std::exception_ptr& error : errors)
+            if (error) std::rethrow_exception(error);
         writer.commit(TimeState{state.time, state.deltaT, state.step});
     }
 

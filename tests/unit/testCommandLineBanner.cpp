@@ -49,6 +49,15 @@ TEST(Banner, OpenFoamStyleText) {
     EXPECT_EQ(bannerText(exampleFacts()), expected);
 }
 
+// The wait policy the runtime was given (core/ThreadPolicy.hpp) follows the thread count.
+TEST(Banner, ThreadWaitPolicy) {
+    BannerFacts facts = exampleFacts();
+    facts.threadWait = "OMP_WAIT_POLICY=passive, GOMP_SPINCOUNT=300";
+    EXPECT_NE(bannerText(facts).find("Threads: 2 (OpenMP; OMP_WAIT_POLICY=passive, GOMP_SPINCOUNT=300)\n"),
+              std::string::npos)
+        << bannerText(facts);
+}
+
 TEST(Banner, CurrentFactsOfThisProcess) {
     CommandLine cl("meniscus", "Weakly compressible SPH solver");
     std::ostringstream help;
