@@ -8,7 +8,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <type_traits>
 #include <vector>
 
 namespace meniscus {
