@@ -205,6 +205,31 @@ struct Scene {
         return accelerationsHalf<Dim>(particles, half, parameters, gravity, halfAccelerations);
     }
 
+    // A Verlet list with a skin of `percent` of the support (NeighbourList::refresh; the
+    // solver's searchSkin): its own cells (half of the widened radius), the list, and the
+    // sweeps' largest difference from the solver's list without a skin (onceList) after a
+    // refresh, relative to the largest value.
+    struct SkinList {
+        CellList<Dim> cells{2};
+        NeighbourList list;
+        double pairsPerParticle = 0;
+        double difference = -1;
+    };
+    std::map<int, SkinList> skinLists;
+    double oncePairsPerParticle = 0;
+    SkinList& skinList(int percent);
+    void buildSkinList(SkinList& skin, int percent) {
+        skin.cells.build(particles.position);
+        skin.list.build(skin.cells, particles.position, support() * (1 + 0.01 * percent), particles.isFluid.data(),
+                        weight(), 0, PairStorage::once);
+    }
+    void refreshSkinList(SkinList& skin) { skin.list.template refresh<Dim>(particles.position, support(), weight()); }
+    // The solver's sweeps (PairStorage::once) on the list given.
+    void densityFrom(const NeighbourList& list) {
+        densityRates<Dim, DensityDiffusionModel::molteniColagrossi, WallDensity::continuity>(particles, list, parameters);
+    }
+    MotionBounds forcesFrom(const NeighbourList& list) { return accelerations<Dim, true>(particles, list, parameters, gravity); }
+
     void check();
     // Search bounds, the order, the list's memory, the check.
     void finish(const Vector& lower, const Vector& upper, bool shuffle, bool sort, std::mt19937& random);
@@ -379,6 +404,41 @@ void Scene<Dim>::check() {
 }
 
 template <int Dim>
+typename Scene<Dim>::SkinList& Scene<Dim>::skinList(int percent) {
+    auto [slot, added] = skinLists.try_emplace(percent);
+    SkinList& skin = slot->second;
+    if (!added) return skin;
+    Vector lower = particles.position.front(), upper = lower;
+    for (const Vector& x : particles.position) {
+        lower = lower.cwiseMin(x);
+        upper = upper.cwiseMax(x);
+    }
+    const double radius = support() * (1 + 0.01 * percent);
+    skin.cells.setBounds(lower - Vector::Constant(radius), upper + Vector::Constant(radius), radius);
+    buildSkinList(skin, percent);
+    std::size_t pairs = 0, oncePairs = 0;
+    buildOnceList();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        pairs += skin.list.of(i).count;
+        oncePairs += onceList.of(i).count;
+    }
+    skin.pairsPerParticle = double(pairs) / double(particles.size());
+    oncePairsPerParticle = double(oncePairs) / double(particles.size());
+    // The refreshed list must give the solver's sums: the same pairs within the support, in
+    // another order, and the others with weight 0.
+    refreshSkinList(skin);
+    densityFrom(onceList);
+    forcesFrom(onceList);
+    const std::vector<double> rate = particles.densityRate;
+    const std::vector<Vector> acceleration = particles.acceleration;
+    densityFrom(skin.list);
+    forcesFrom(skin.list);
+    skin.difference = std::max(relativeDifference(rate, particles.densityRate),
+                               relativeDifference(acceleration, particles.acceleration));
+    return skin;
+}
+
+template <int Dim>
 Scene<Dim>& scene(const SceneSpec& spec) {
     static std::map<std::string, std::unique_ptr<Scene<Dim>>> scenes;
     auto& slot = scenes[spec.name];
@@ -476,6 +536,47 @@ void registerScene(const SceneSpec& spec) {
     add("NeighbourListBuildOnce", [](benchmark::State& state, S& s) {
         for (auto _ : state) s.buildOnceList();
     });
+    // The solver's sweeps (each pair once), and a Verlet list's work (NeighbourList::refresh) with
+    // skins of 10% and 20% of the support: the rebuild (cells and list), the refresh of every
+    // step, and the solver's sweeps over it (the pairs beyond the support included).
+    add("DensitySweep_Once", [](benchmark::State& state, S& s) {
+        s.buildOnceList();
+        for (auto _ : state) s.densityFrom(s.onceList);
+    });
+    add("ForceSweep_Once", [](benchmark::State& state, S& s) {
+        s.buildOnceList();
+        for (auto _ : state) benchmark::DoNotOptimize(s.forcesFrom(s.onceList));
+    });
+    for (const int percent : {5, 10, 20}) {
+        const std::string skin = "_skin" + std::to_string(percent);
+        const auto counters = [percent](benchmark::State& state, S& s) {
+            typename S::SkinList& list = s.skinList(percent);
+            state.counters["pairsPerParticle"] = list.pairsPerParticle;
+            state.counters["oncePairsPerParticle"] = s.oncePairsPerParticle;
+            state.counters["skinDifference"] = list.difference;
+            if (list.difference > tolerance) state.SkipWithError("the refreshed skin list's sums differ from the solver's list");
+        };
+        add("SkinListBuild" + skin, [percent, counters](benchmark::State& state, S& s) {
+            typename S::SkinList& list = s.skinList(percent);
+            for (auto _ : state) s.buildSkinList(list, percent);
+            counters(state, s);
+        });
+        add("SkinListRefresh" + skin, [percent, counters](benchmark::State& state, S& s) {
+            typename S::SkinList& list = s.skinList(percent);
+            for (auto _ : state) s.refreshSkinList(list);
+            counters(state, s);
+        });
+        add("DensitySweep_Once" + skin, [percent, counters](benchmark::State& state, S& s) {
+            typename S::SkinList& list = s.skinList(percent);
+            for (auto _ : state) s.densityFrom(list.list);
+            counters(state, s);
+        });
+        add("ForceSweep_Once" + skin, [percent, counters](benchmark::State& state, S& s) {
+            typename S::SkinList& list = s.skinList(percent);
+            for (auto _ : state) benchmark::DoNotOptimize(s.forcesFrom(list.list));
+            counters(state, s);
+        });
+    }
     add("DensitySweep_List", [](benchmark::State& state, S& s) {
         for (auto _ : state) s.densityFromList();
     });

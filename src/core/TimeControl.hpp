@@ -68,6 +68,13 @@ public:
     // After advance(): write this time. The end of the run is always written, except when
     // stopped with noWriteNow.
     bool writeTime() const { return writeTime_; }
+    // Whether advance(dt) would make a write time (a copy advances; this one is unchanged):
+    // the solver searches the neighbours afresh for a state it will write (Solver.cpp).
+    bool writesAfter(double dt) const {
+        TimeControl next(*this);
+        next.advance(dt);
+        return next.writeTime();
+    }
 
     // Stop as the settings' stopAt would, taking effect at the next advance(): writeNow
     // writes that step and stops, noWriteNow stops without writing, nextWrite stops after

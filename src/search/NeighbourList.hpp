@@ -329,6 +329,54 @@ public:
         partitionRows();
     }
 
+    // A Verlet list's step (Verlet 1967, Phys. Rev. 159:98): every stored pair's weight from
+    // the current positions, the pairs kept. For a list built with a radius widened by a
+    // skin, while no particle has moved more than half the skin since the build: every pair
+    // within `radius` is then still in the list, and a pair beyond it gets weight 0, which
+    // adds nothing to a sweep whose pair terms are proportional to the weight (the solver
+    // uses a skin only with such sweeps: Solver.cpp, searchSkin). Within `radius` the same
+    // test and the same weight, bit for bit, as a build (the squared distance as the scalar
+    // loops compute it, the AVX-512 test's equal). The pairs keep the order of the build, so
+    // the sums differ from those of a new build by round-off.
+    // A block's pairs at once, as build computes their weights: the squared distances row by
+    // row, then the square roots, the weights and the rounding in long loops that vectorise.
+    template <int Dim, class Weight>
+    void refresh(const std::vector<Eigen::Matrix<Real, Dim, 1>>& positions, Real radius, Weight&& weight) {
+        using Vector = Eigen::Matrix<Real, Dim, 1>;
+        const Real radius2 = radius * radius;
+        const Vector* x = positions.data();
+        if (staging_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+            staging_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+        {
+            const BlockRange range = threadBlocks(static_cast<std::size_t>(omp_get_thread_num()),
+                                                  static_cast<std::size_t>(omp_get_num_threads()));
+            Staging& staging = staging_[static_cast<std::size_t>(omp_get_thread_num())];
+            for (std::size_t b = range.first; b < range.last; ++b) {
+                Block& block = blocks_[b];
+                const std::size_t pairs = block.index.size();
+                if (staging.distance.size() < pairs) staging.grow(pairs);
+                Real* const distance = staging.distance.data();
+                std::uint32_t* const inside = staging.index.data();  // 1 within the radius
+                const std::uint32_t* const index = block.index.data();
+                for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
+                    const Vector xi = x[i];
+                    for (std::uint32_t k = first_[i], last = first_[i] + count_[i]; k < last; ++k) {
+                        const Real r2 = (xi - x[index[k]]).squaredNorm();
+                        distance[k] = r2;
+                        inside[k] = r2 < radius2;
+                    }
+                }
+                squareRootsInPlace(distance, static_cast<std::uint32_t>(pairs));
+                for (std::size_t k = 0; k < pairs; ++k) distance[k] = weight(distance[k]);
+                PairWeight* const w = block.weight.data();
+                // A product, not a branch (mispredicted), nor a select (GCC 12 left it scalar).
+                for (std::size_t k = 0; k < pairs; ++k)
+                    w[k] = static_cast<PairWeight>(distance[k]) * static_cast<PairWeight>(inside[k]);
+            }
+        }
+    }
+
     // The rows [first, last) of thread t of a team: contiguous, whole blocks, with about
     // equal work (stored pairs, plus rowCost a row for the stencil's cell rows), from the
     // last build's counts. Contiguous rather than blocks dealt round-robin: this machine's

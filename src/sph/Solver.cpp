@@ -179,8 +179,19 @@ public:
             throw FatalError("surface tension with periodic boundaries is not implemented yet: "
                              "remove `periodic` from the domain or set surfaceTension { model none; }",
                              {(options.caseDir / "constant" / "surfaceProperties").string(), 0}, "surfaceTension");
-        cells_.setBounds(lower - Vector::Constant(kernel_.support()),
-                         upper + Vector::Constant(kernel_.support()), kernel_.support());
+        // A skin (neighbourListSkin) only where every sweep over the list takes a pair's terms
+        // in proportion to its weight, so that the pairs the list keeps beyond the support
+        // (weight 0) add nothing: the continuity, momentum, density-diffusion, wall, kernel
+        // correction and summation sweeps do; the surface models (other kernels, counts of
+        // neighbours), particle shifting (counts) and the periodic ghosts (made anew each
+        // step) do not.
+        const char* skinRefused = halo_.active()        ? "periodic axes"
+                                  : surface_.active()    ? "surface tension or wetting"
+                                  : shifting_            ? "particle shifting"
+                                                         : nullptr;
+        listSkin_ = skinRefused ? Real(0) : Real(settings.scheme.neighbourListSkin * kernel_.support());
+        listRadius_ = kernel_.support() + listSkin_;
+        cells_.setBounds(lower - Vector::Constant(listRadius_), upper + Vector::Constant(listRadius_), listRadius_);
         if (control_.settings().runTimeModifiable)
             watcher_.emplace(options.caseDir / "system" / "controlDict");
         fluidCount_ = 0;
@@ -214,6 +225,16 @@ public:
         log_ << "Particles leaving the domain (" << domain.min.template head<Dim>().transpose() << ") to ("
              << domain.max.template head<Dim>().transpose() << "): " << settings.scheme.leavingParticles
              << (settings.scheme.leavingParticles == "remove" ? " (removed and counted)" : " (stop the run)") << "\n";
+        if (listSkin_ > 0)
+            log_ << "Neighbour list: kept over steps (a Verlet list): searched within " << listRadius_
+                 << " m (the support and a skin of " << settings.scheme.neighbourListSkin
+                 << " of it), its weights recomputed each step; searched again once a particle has moved "
+                 << 0.5 * listSkin_ << " m, at each re-ordering (sortInterval " << settings.scheme.sortInterval
+                 << ") and at each written time\n";
+        else
+            log_ << "Neighbour list: searched every step"
+                 << (skinRefused ? std::string(" (no neighbourListSkin with ") + skinRefused + ")" : std::string())
+                 << "\n";
         logBoundaries();
         surface_.describe(log_);
         log_ << "\n";
@@ -324,6 +345,9 @@ public:
              << (wall > 0 ? double(stepsRun_) * double(realCount_) / wall : 0.0)
              << " particle-steps/s with " << options_.threads << " thread(s))" << std::setprecision(6) << "\n";
         phaseTimes_.print(log_, wall);
+        if (listSkin_ > 0)
+            log_ << "Neighbour list: " << listSearches_ << " searches and " << listRefreshes_
+                 << " refreshes of the weights (skin " << settings_.scheme.neighbourListSkin << " of the support)\n";
         if (removedParticles_ > 0)
             log_ << "Particles removed outside the domain: " << removedParticles_ << " (the first at time "
                  << firstRemovalTime_ << "); " << realCount_ << " left\n";
@@ -346,10 +370,24 @@ private:
     // holds arrays of the step's start state in particle order.
     // Periodic axes: the ghosts of the last search are dropped, the real particles wrapped
     // into the domain (and re-ordered), then the new ghosts appended (search/PeriodicHalo.hpp).
+    // With a skin (listSkin_ > 0: a Verlet list, Verlet 1967, Phys. Rev. 159:98) the list
+    // holds the pairs within the support and the skin at its last search, and is kept while
+    // no particle has moved more than half the skin since (then no pair within the support
+    // can be missing); a kept list only gets its weights from the current positions
+    // (NeighbourList::refresh; 0 beyond the support). It is searched again at a re-ordering,
+    // after particles were removed, and at the last evaluation of a step whose state is
+    // written (listForWrite_): a run restarted from a written state then starts from the
+    // list the uninterrupted run has, and matches it bit for bit.
     void rebuildNeighbours(long stateStep) {
         const PhaseTimes::Scope timing = phaseTimes_.time(Phase::search);
         if (halo_.active()) halo_.removeGhosts(particles_);
         const bool reorder = stateStep >= 0 && stateStep % settings_.scheme.sortInterval == 0;
+        if (listSkin_ > 0 && !listStale_ && !reorder && !(stateStep >= 0 && listForWrite_) && withinSkin()) {
+            neighbours_.refresh(particles_.position, kernel_.support(), gradientWeight(kernel_));
+            ++neighbourBuilds_;
+            ++listRefreshes_;
+            return;
+        }
         if (!halo_.active() || reorder) cells_.build(particles_.position, particles_.isFluid.data());
         if (reorder) {
             particles_.reorder(cells_.cellOrder(), neighbours_.scratch());
@@ -363,15 +401,33 @@ private:
         // Searched once per evaluation, read by every sweep of it; each pair stored once
         // (the sweeps add its terms to both particles, search/PairSums.hpp); fixed walls
         // exchange nothing; ghosts get no row.
-        neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
+        // Beyond the support the kernels' dW/dr is 0, so are the weights of the skin's pairs.
+        neighbours_.build(cells_, particles_.position, listRadius_, particles_.isFluid.data(),
                           gradientWeight(kernel_), realCount_, PairStorage::once);
         ++neighbourBuilds_;
+        ++listSearches_;
+        if (listSkin_ > 0) {
+            listPositions_.resize(realCount_);
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < realCount_; ++i) listPositions_[i] = particles_.position[i];
+            listStale_ = false;
+        }
         // The surface models that still gather (SurfaceForces::needsBothSidesList: surfaceStress,
         // surfaceEnergy, csf with a wall contact angle or adhesion) read a list of both sides of
         // every pair (doc/design-decisions.md), built only for them; the others run over this one.
         if (surface_.needsBothSidesList())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
                                        gradientWeight(kernel_), realCount_, PairStorage::bothSides);
+    }
+
+    // Whether no particle has moved more than half the skin since the list's search.
+    bool withinSkin() const {
+        const Real limit2 = Real(0.25) * listSkin_ * listSkin_;
+        Real largest2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest2)
+        for (std::size_t i = 0; i < realCount_; ++i)
+            largest2 = std::max(largest2, (particles_.position[i] - listPositions_[i]).squaredNorm());
+        return largest2 <= limit2;
     }
 
     // L_i of the kernel-gradient correction (sph/KernelCorrection.hpp) for the current list,
@@ -662,6 +718,7 @@ private:
     void integrateStep(double deltaT) {
         ++stepsRun_;
         const long nextStep = control_.stepIndex() + 1;
+        listForWrite_ = listSkin_ > 0 && control_.writesAfter(deltaT);
         switch (integrator_) {
             case Integrator::symplectic: symplecticStep(deltaT, nextStep); break;
             case Integrator::euler: eulerStep(deltaT, nextStep); break;
@@ -990,6 +1047,7 @@ private:
                  << (removalEvents_ == 20 ? " (further removals are counted at End only)" : "") << "\n";
         const std::vector<Vector> acceleration = integrator_ == Integrator::symplectic ? particles_.acceleration
                                                                                          : std::vector<Vector>{};
+        listStale_ = true;  // the indices changed
         rebuildNeighbours(-1);
         evaluateRates();
         if (integrator_ == Integrator::symplectic) {
@@ -1084,7 +1142,13 @@ private:
     bool shifting_ = false;
     bool correctedPressureGradient_ = false;
     std::vector<Eigen::Matrix<Real, Dim, Dim>> gradientCorrection_;  // L_i (KernelCorrection.hpp), every stage
-    std::uint64_t neighbourBuilds_ = 0;         // builds of neighbours_ so far
+    std::uint64_t neighbourBuilds_ = 0;         // lists of neighbours_ so far (searched or refreshed)
+    Real listSkin_ = 0;                          // m; 0: searched every step
+    Real listRadius_ = 0;                        // the support and the skin
+    std::vector<Vector> listPositions_;          // the positions of the last search (skin)
+    bool listStale_ = true;                      // searched again at the next evaluation (skin)
+    bool listForWrite_ = false;                  // this step's state is written (skin)
+    std::uint64_t listSearches_ = 0, listRefreshes_ = 0;
     std::uint64_t gradientCorrectionList_ = 0;  // the build gradientCorrection_ was computed with (0: none)
     std::vector<Vector> shift_;                  // particle shifting of the next drift (ParticleShifting.hpp)
     ShiftingSurface<Dim> shiftingSurface_;       // its free-surface detection (freeSurface yes)

@@ -7,8 +7,8 @@ namespace meniscus {
 
 SchemeSettings readSchemeSettings(const Dictionary& dict) {
     dict.checkKeywords({"kernel", "hOverDx", "density", "densityDiffusion", "viscosity", "walls",
-                        "integrator", "timeStep", "sortInterval", "shifting", "leavingParticles",
-                        "pressureGradient"});
+                        "integrator", "timeStep", "sortInterval", "neighbourListSkin", "shifting",
+                        "leavingParticles", "pressureGradient"});
     SchemeSettings s;
     s.kernel = dict.getChoiceOrDefault("kernel", kernelNames(), s.kernel);
     s.hOverDx = dict.getOrDefault("hOverDx", s.hOverDx);
@@ -91,6 +91,11 @@ SchemeSettings readSchemeSettings(const Dictionary& dict) {
     if (const Entry* entry = dict.findEntry("leavingParticles")) s.leavingParticlesWhere = entry->where();
     s.sortInterval = dict.getOrDefault("sortInterval", s.sortInterval);
     if (s.sortInterval < 1) dict.fail("sortInterval", "sortInterval must be at least 1");
+    s.neighbourListSkin = dict.getOrDefault("neighbourListSkin", s.neighbourListSkin);
+    if (!(s.neighbourListSkin >= 0 && s.neighbourListSkin <= 0.5))
+        dict.fail("neighbourListSkin",
+                  "neighbourListSkin (a fraction of the kernel support) must lie between 0 (a search every step) and "
+                  "0.5; 0.05 is the default");
     return s;
 }
 

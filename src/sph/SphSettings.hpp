@@ -30,6 +30,10 @@ struct SchemeSettings {
     double viscous = 0.125;                  // deltaT <= viscous h^2 / nu
     double capillary = 0.25;                 // deltaT <= capillary sqrt(rho0 h^3 / (2 pi sigma))
     int sortInterval = 20;                   // steps between re-orderings of particles by cell
+    // The neighbour list's skin, a fraction of the kernel support: the list is searched
+    // within support (1 + skin) and kept over the steps while no particle has moved more
+    // than half the skin (a Verlet list; Solver.cpp, rebuildNeighbours). 0: searched every step.
+    double neighbourListSkin = 0.05;
     std::string shifting = "none";           // none | sun (Sun et al. 2017, sph/ParticleShifting.hpp)
     double shiftingMach = 0.1;               // the flow's reference Mach number U / c0
     bool shiftingFreeSurface = false;        // Sun et al.'s free-surface treatment (tangential shifts near it)

@@ -202,6 +202,8 @@ const LineMistake schemeMistakes[] = {
      0, {"generalizedWall"}},
     {"SortIntervalZero", Entry::Solver, schemes, integratorLine, "integrator symplectic; sortInterval 0;",
      "sortInterval", 0, {"at least 1"}},
+    {"NeighbourListSkinTooLarge", Entry::Solver, schemes, integratorLine, "integrator symplectic; neighbourListSkin 2;",
+     "neighbourListSkin", 0, {"between 0", "0.5", "0.05 is the default"}},
     {"SchemesUnclosedBrace", Entry::Solver, schemes, wallsLine, "walls { model dynamic;", "walls", 0,
      {"Missing '}'"}},
 };

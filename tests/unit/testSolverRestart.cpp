@@ -133,6 +133,10 @@ TEST(SolverRestart, IsBitExactWithTheTutorialScheme) {
     if (HasFatalFailure()) return;
     report("tutorial scheme, adaptive step", runs);
     expectBitExact(runs);
+    // With the default skin the list is kept over steps, and searched again for each written
+    // state (Solver.cpp, rebuildNeighbours), which is what keeps the restart exact.
+    EXPECT_NE(runs.uninterruptedLog.find(" refreshes of the weights (skin 0.05"), std::string::npos)
+        << runs.uninterruptedLog;
     EXPECT_FALSE(runs.uninterrupted.acceleration.empty()) << "the symplectic scheme writes dUdt";
 }
 

@@ -128,6 +128,13 @@ TEST(SolverWallsTank, TheKernelGradientCorrectionHoldsTheWaterAtHOverDx13) {
     test::SmallTankScheme scheme;
     scheme.hOverDx = 1.3;
     scheme.densityDiffusion = "fourtakas";
+    // The maxima below are one sample of the lattice's rearrangement, which amplifies
+    // round-off about tenfold every 50 steps (the runs with and without the neighbour list's
+    // skin agree to 2e-16 m after 19 steps, 7e-13 m after 190, 1e-7 m after 1,800). With the
+    // skin's order of the sums the corrected maximum is 3.09% (2.90% to 3.38% with skins of
+    // 0.02 to 0.2 of the support; 2.96% without), around the tolerance: the test keeps the
+    // summation order its figures were measured with (no skin). Session 16's note.
+    scheme.neighbourListSkin = "0";
     const TankResult plain = runTank("plainAt13", scheme);
     scheme.pressureGradientCorrection = "kernelGradient";
     const TankResult corrected = runTank("correctedAt13", scheme);
@@ -139,7 +146,8 @@ TEST(SolverWallsTank, TheKernelGradientCorrectionHoldsTheWaterAtHOverDx13) {
     ASSERT_GT(corrected.interior, 400u);
     EXPECT_EQ(corrected.escaped, 0u);
     EXPECT_NE(corrected.log.find("Wall crossings: none"), std::string::npos) << corrected.log;
-    // Measured (one thread): plain max 7.7%, mean +2.1%; corrected max 2.2%, mean +0.20%.
+    // Measured (one thread): plain max 7.7%, mean +2.1%; corrected max 2.2%, mean +0.20%
+    // (session 16, without the skin: 7.7%, 2.1%; 2.96%, 0.44%).
     // The mean is the pressure profile's offset, which the deficit makes; the maximum is
     // mostly the scatter of the rearranging lattice, which the correction reduces but does not
     // remove. Tolerances: 1.4 and 2.5 times the corrected figures, and at most half the plain

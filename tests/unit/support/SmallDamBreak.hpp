@@ -26,6 +26,7 @@ struct SmallDamBreakScheme {
     std::string density = "continuity";
     std::string diffusion = "{ model molteniColagrossi; delta 0.1; }";
     std::string pressureGradientCorrection = "none";  // none | kernelGradient
+    std::string neighbourListSkin{};  // "" leaves the entry out (the default skin)
 };
 
 inline void writeSmallDamBreak(const TemporaryCase& damBreak, double endTime, const SmallDamBreakScheme& scheme) {
@@ -44,7 +45,9 @@ inline void writeSmallDamBreak(const TemporaryCase& damBreak, double endTime, co
                    "integrator " + scheme.integrator + ";\n"
                    "timeStep { courant 0.2; force 0.25; viscous 0.125; }\n"
                    "sortInterval " + std::to_string(scheme.sortInterval) + ";\n"
-                   "pressureGradient { correction " + scheme.pressureGradientCorrection + "; }\n");
+                   "pressureGradient { correction " + scheme.pressureGradientCorrection + "; }\n" +
+                   (scheme.neighbourListSkin.empty() ? std::string()
+                                                     : "neighbourListSkin " + scheme.neighbourListSkin + ";\n"));
     damBreak.write("constant/transportProperties",
                    "rho0 1000;\nnu 1e-6;\nequationOfState { model tait; c0 " + scheme.c0 + "; gamma 7; }\n");
     damBreak.write("constant/g", "value (0 -9.81 0);\n");

@@ -40,6 +40,7 @@ struct SmallTankScheme {
     std::string walls{};  // the `walls` model; "" leaves the entry out (the default, generalizedWall)
     std::string pressureGradientCorrection{};  // "" leaves `pressureGradient` out (no correction)
     std::string equationOfState = "model tait; c0 auto; gamma 7;";  // the equationOfState { } body
+    std::string neighbourListSkin{};  // "" leaves the entry out (the default skin)
 };
 
 inline void writeSmallTank(const TemporaryCase& tank, const SmallTankScheme& scheme) {
@@ -58,7 +59,9 @@ inline void writeSmallTank(const TemporaryCase& tank, const SmallTankScheme& sch
                    (scheme.pressureGradientCorrection.empty()
                         ? std::string()
                         : "pressureGradient { correction " + scheme.pressureGradientCorrection + "; }\n") +
-                   "integrator symplectic;\ntimeStep { courant 0.2; force 0.25; viscous 0.125; }\n");
+                   "integrator symplectic;\ntimeStep { courant 0.2; force 0.25; viscous 0.125; }\n" +
+                   (scheme.neighbourListSkin.empty() ? std::string()
+                                                     : "neighbourListSkin " + scheme.neighbourListSkin + ";\n"));
     tank.write("constant/transportProperties",
                "rho0 1000;\nnu 1e-6;\nequationOfState { " + scheme.equationOfState + " }\n");
     tank.write("constant/g", "value (0 -9.81 0);\n");
