@@ -220,8 +220,8 @@ struct Scene {
     SkinList& skinList(int percent);
     void buildSkinList(SkinList& skin, int percent) {
         skin.cells.build(particles.position);
-        skin.list.build(skin.cells, particles.position, support() * (1 + 0.01 * percent), particles.isFluid.data(),
-                        weight(), 0, PairStorage::once);
+        skin.list.build(skin.cells, particles.position, support(), particles.isFluid.data(), weight(), 0,
+                        PairStorage::once, support() * 0.01 * percent);
     }
     void refreshSkinList(SkinList& skin) { skin.list.template refresh<Dim>(particles.position, support(), weight()); }
     // The solver's sweeps (PairStorage::once) on the list given.
@@ -419,13 +419,13 @@ typename Scene<Dim>::SkinList& Scene<Dim>::skinList(int percent) {
     std::size_t pairs = 0, oncePairs = 0;
     buildOnceList();
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        pairs += skin.list.of(i).count;
+        pairs += skin.list.held(i);
         oncePairs += onceList.of(i).count;
     }
     skin.pairsPerParticle = double(pairs) / double(particles.size());
     oncePairsPerParticle = double(oncePairs) / double(particles.size());
     // The refreshed list must give the solver's sums: the same pairs within the support, in
-    // another order, and the others with weight 0.
+    // another order.
     refreshSkinList(skin);
     densityFrom(onceList);
     forcesFrom(onceList);

@@ -80,6 +80,8 @@ public:
     };
 
     std::size_t size() const { return count_.size(); }
+    // The pairs row i holds: its neighbours (of(i).count) and, with a skin, the skin's after them.
+    std::uint32_t held(std::size_t i) const { return held_[i]; }
     // Whether each pair is in one row only (PairStorage::once).
     bool eachPairOnce() const { return storage_ == PairStorage::once; }
     // The accumulators of the sweeps over a PairStorage::once list (search/PairSums.hpp).
@@ -106,13 +108,20 @@ public:
     // `rows`: only the first rows particles get a list (0: all); the others are candidates
     // only (periodic ghosts, search/PeriodicHalo.hpp, which take their values from their
     // sources instead of computing them).
+    // `skin` (a Verlet list, refresh below): the pairs within radius + skin are held, those
+    // within radius first in each row and counted (Neighbours::count), the others after
+    // them; the cells must be of at least (radius + skin) / subdivisions.
     template <int Dim, class Weight>
     void build(const CellList<Dim>& cells, const std::vector<Eigen::Matrix<Real, Dim, 1>>& positions,
-               Real radius, const std::uint8_t* active, Weight&& weight, std::size_t rows = 0,
-               PairStorage storage = PairStorage::bothSides) {
+               Real supportRadius, const std::uint8_t* active, Weight&& weight, std::size_t rows = 0,
+               PairStorage storage = PairStorage::bothSides, Real skin = 0) {
         using Vector = Eigen::Matrix<Real, Dim, 1>;
         const std::size_t n = rows > 0 ? rows : positions.size();
+        const Real radius = supportRadius + skin;
         const Real radius2 = radius * radius;
+        const Real within2 = supportRadius * supportRadius;
+        skin_ = skin > 0;
+        held_.resize(n);
         storage_ = storage;
         const bool once = storage == PairStorage::once;
         // With ghosts the forward stencil would miss a ghost in the cells behind.
@@ -182,15 +191,27 @@ public:
                     // The four tests of the scalar loops below, on eight candidates at once;
                     // the kept ones are packed to the front (compress) and written whole, the
                     // count advanced by their number.
+                    // With a skin the pairs beyond the support go to the skin's staging arrays
+                    // (skinUsed of them for this particle), appended after the row's others.
+                    std::size_t skinUsed = 0;
                     const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
                         // Room for every candidate of the row and a whole vector beyond.
                         if (staging.index.size() < used + length + 8) staging.grow(used + length + 8);
+                        if (skin_ && staging.skinIndex.size() < skinUsed + length + 8) {
+                            staging.skinIndex.resize(2 * (skinUsed + length + 8));
+                            staging.skinDistance.resize(2 * (skinUsed + length + 8));
+                        }
                         // Everything the loop reads in locals, not through the captured
                         // references: a vector store may alias anything (__m256i is
                         // may_alias), so the compiler would reload each captured value, and
                         // the count, after every store.
                         std::uint32_t* const index = staging.index.data();
                         Real* const distance = staging.distance.data();
+                        std::uint32_t* const skinIndex = staging.skinIndex.data();
+                        Real* const skinDistance = staging.skinDistance.data();
+                        const bool split = skin_;
+                        const __m512d within2Lanes = _mm512_set1_pd(within2);
+                        std::size_t skinKept = skinUsed;
                         const Real* const coordinates = sortedCoordinates;
                         const std::uint8_t* const flags = sortedActive;
                         const std::size_t stride = candidates;
@@ -242,11 +263,20 @@ public:
                                 keep &= _mm256_cmpneq_epu32_mask(j, selfLanes);
                                 if (!rowActive) keep &= activeLanes(at, lanes);
                             }
+                            if (split) {
+                                const __mmask8 far = keep & ~_mm512_mask_cmp_pd_mask(keep, r2, within2Lanes, _CMP_LT_OQ);
+                                _mm256_storeu_si256(reinterpret_cast<__m256i*>(skinIndex + skinKept),
+                                                    _mm256_maskz_compress_epi32(far, j));
+                                _mm512_storeu_pd(skinDistance + skinKept, _mm512_maskz_compress_pd(far, r2));
+                                skinKept += static_cast<std::size_t>(__builtin_popcount(far));
+                                keep &= ~far;
+                            }
                             _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + kept), _mm256_maskz_compress_epi32(keep, j));
                             _mm512_storeu_pd(distance + kept, _mm512_maskz_compress_pd(keep, r2));
                             kept += static_cast<std::size_t>(__builtin_popcount(keep));
                         }
                         used = kept;
+                        skinUsed = skinKept;
                     };
 #else
                     const auto visitRow = [&](const std::uint32_t* row, std::uint32_t length) {
@@ -301,6 +331,23 @@ public:
                     else if (activeI) cells.forEachCandidateRow(i, visitRow);
                     else cells.forEachActiveCandidateRow(i, visitRow);
                     count_[i] = static_cast<std::uint32_t>(used - first_[i]);
+#if MENISCUS_SEARCH_AVX512
+                    if (skinUsed > 0) {
+                        if (staging.index.size() < used + skinUsed) staging.grow(used + skinUsed);
+                        // A loop, not std::copy: a few pairs, where memmove's call costs more.
+                        for (std::size_t k = 0; k < skinUsed; ++k) {
+                            staging.index[used + k] = staging.skinIndex[k];
+                            staging.distance[used + k] = staging.skinDistance[k];
+                        }
+                        used += skinUsed;
+                    }
+                    held_[i] = static_cast<std::uint32_t>(used - first_[i]);
+#else
+                    held_[i] = count_[i];
+                    if (skin_)
+                        count_[i] = partitionRow(staging.index.data() + first_[i], staging.distance.data() + first_[i],
+                                                 held_[i], within2, staging);
+#endif
                 }
                 // The block's weights at once: three long loops, not three short ones a row
                 // (2D: about 9 pairs a row, where each loop's start and tail cost more than
@@ -329,17 +376,16 @@ public:
         partitionRows();
     }
 
-    // A Verlet list's step (Verlet 1967, Phys. Rev. 159:98): every stored pair's weight from
-    // the current positions, the pairs kept. For a list built with a radius widened by a
-    // skin, while no particle has moved more than half the skin since the build: every pair
-    // within `radius` is then still in the list, and a pair beyond it gets weight 0, which
-    // adds nothing to a sweep whose pair terms are proportional to the weight (the solver
-    // uses a skin only with such sweeps: Solver.cpp, searchSkin). Within `radius` the same
-    // test and the same weight, bit for bit, as a build (the squared distance as the scalar
-    // loops compute it, the AVX-512 test's equal). The pairs keep the order of the build, so
-    // the sums differ from those of a new build by round-off.
+    // A Verlet list's step (Verlet 1967, Phys. Rev. 159:98), for a list built with a skin:
+    // the held pairs sorted again into those within `radius` of the current positions
+    // (counted, first in the row) and the others, and the weights from the current
+    // positions. While no particle has moved more than half the skin since the build, every
+    // pair within the radius is held (the solver checks that: Solver.cpp, rebuildNeighbours),
+    // so the rows hold the pairs a new search finds, with the same weights bit for bit (the
+    // squared distance as the scalar loops compute it, the AVX-512 test's equal), in another
+    // order: a sweep's sums differ from a new search's by round-off.
     // A block's pairs at once, as build computes their weights: the squared distances row by
-    // row, then the square roots, the weights and the rounding in long loops that vectorise.
+    // row, then the square roots and the weights in long loops that vectorise.
     template <int Dim, class Weight>
     void refresh(const std::vector<Eigen::Matrix<Real, Dim, 1>>& positions, Real radius, Weight&& weight) {
         using Vector = Eigen::Matrix<Real, Dim, 1>;
@@ -357,22 +403,21 @@ public:
                 const std::size_t pairs = block.index.size();
                 if (staging.distance.size() < pairs) staging.grow(pairs);
                 Real* const distance = staging.distance.data();
-                std::uint32_t* const inside = staging.index.data();  // 1 within the radius
-                const std::uint32_t* const index = block.index.data();
+                std::uint32_t* const index = block.index.data();
                 for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
                     const Vector xi = x[i];
-                    for (std::uint32_t k = first_[i], last = first_[i] + count_[i]; k < last; ++k) {
-                        const Real r2 = (xi - x[index[k]]).squaredNorm();
-                        distance[k] = r2;
-                        inside[k] = r2 < radius2;
-                    }
+                    const std::uint32_t first = first_[i], held = held_[i];
+#if MENISCUS_SEARCH_AVX512
+                    count_[i] = refreshRow<Dim>(xi, x, index + first, distance + first, held, radius2, staging);
+#else
+                    for (std::uint32_t k = first; k < first + held; ++k) distance[k] = (xi - x[index[k]]).squaredNorm();
+                    count_[i] = partitionRow(index + first, distance + first, held, radius2, staging);
+#endif
                 }
                 squareRootsInPlace(distance, static_cast<std::uint32_t>(pairs));
-                for (std::size_t k = 0; k < pairs; ++k) distance[k] = weight(distance[k]);
                 PairWeight* const w = block.weight.data();
-                // A product, not a branch (mispredicted), nor a select (GCC 12 left it scalar).
-                for (std::size_t k = 0; k < pairs; ++k)
-                    w[k] = static_cast<PairWeight>(distance[k]) * static_cast<PairWeight>(inside[k]);
+                for (std::size_t k = 0; k < pairs; ++k) distance[k] = weight(distance[k]);
+                for (std::size_t k = 0; k < pairs; ++k) w[k] = static_cast<PairWeight>(distance[k]);
             }
         }
     }
@@ -491,6 +536,10 @@ private:
     struct Staging {
         std::vector<std::uint32_t> index;
         std::vector<Real> distance;
+        std::vector<std::uint32_t> rowIndex;  // a row's copy (partitionRow)
+        std::vector<Real> rowDistance;
+        std::vector<std::uint32_t> skinIndex;  // a row's pairs beyond the support (build, AVX-512)
+        std::vector<Real> skinDistance;
         void grow(std::size_t atLeast) {
             const std::size_t size = std::max(atLeast, 2 * index.size());
             index.resize(size);
@@ -498,10 +547,96 @@ private:
         }
     };
 
+    // The pairs of a row with a squared distance below limit2 moved to its front (in their
+    // order), the others to its back (in reverse order); returns how many are below. Without
+    // a branch on the test (mispredicted: a skin's pairs are a few percent of a row's, the
+    // pairs that come and go are anywhere in it): each pair is written at both ends, and
+    // one of the two ends advances.
+    static std::uint32_t partitionRow(std::uint32_t* index, Real* distance2, std::uint32_t length, Real limit2,
+                                      Staging& staging) {
+        if (staging.rowIndex.size() < length) {
+            staging.rowIndex.resize(length);
+            staging.rowDistance.resize(length);
+        }
+        std::uint32_t* const rowIndex = staging.rowIndex.data();
+        Real* const rowDistance = staging.rowDistance.data();
+        std::copy(index, index + length, rowIndex);
+        std::copy(distance2, distance2 + length, rowDistance);
+        std::uint32_t front = 0, back = length;
+        for (std::uint32_t k = 0; k < length; ++k) {
+            const std::uint32_t j = rowIndex[k];
+            const Real r2 = rowDistance[k];
+            const std::uint32_t below = r2 < limit2;
+            index[front] = j;
+            distance2[front] = r2;
+            index[back - 1] = j;
+            distance2[back - 1] = r2;
+            front += below;
+            back -= 1 - below;
+        }
+        return front;
+    }
+
+#if MENISCUS_SEARCH_AVX512
+    // refresh's row eight pairs at a time: x_j gathered, r^2 by the operations of the build's
+    // test (and so of the scalar loops), the pairs within the limit compressed to the front
+    // of the row, the others to a copy appended after them.
+    template <int Dim>
+    static std::uint32_t refreshRow(const Eigen::Matrix<Real, Dim, 1>& xi, const Eigen::Matrix<Real, Dim, 1>* x,
+                                    std::uint32_t* index, Real* distance2, std::uint32_t length, Real limit2,
+                                    Staging& staging) {
+        if (staging.skinIndex.size() < length + 8) {
+            staging.skinIndex.resize(length + 8);
+            staging.skinDistance.resize(length + 8);
+        }
+        std::uint32_t* const farIndex = staging.skinIndex.data();
+        Real* const farDistance = staging.skinDistance.data();
+        const Real* const base = x->data();
+        constexpr int nearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+        __m512d centre[Dim];
+        for (int d = 0; d < Dim; ++d) centre[d] = _mm512_set1_pd(xi[d]);
+        const __m512d limitLanes = _mm512_set1_pd(limit2);
+        std::uint32_t nearCount = 0, farCount = 0;
+        for (std::uint32_t k = 0; k < length; k += 8) {
+            const std::uint32_t left = length - k;
+            const __mmask8 lanes = left >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << left) - 1);
+            const __m256i j = _mm256_maskz_loadu_epi32(lanes, index + k);
+            const __m256i offset = _mm256_mullo_epi32(j, _mm256_set1_epi32(Dim));  // doubles from x[0][0]
+            __m512d difference[Dim];
+            for (int d = 0; d < Dim; ++d)
+                difference[d] = _mm512_maskz_sub_round_pd(
+                    0xFF, centre[d], _mm512_mask_i32gather_pd(_mm512_setzero_pd(), lanes, offset, base + d, 8), nearest);
+            __m512d r2 = _mm512_maskz_add_round_pd(
+                0xFF, _mm512_maskz_mul_round_pd(0xFF, difference[0], difference[0], nearest),
+                _mm512_maskz_mul_round_pd(0xFF, difference[1], difference[1], nearest), nearest);
+            if constexpr (Dim == 3) r2 = _mm512_fmadd_pd(difference[2], difference[2], r2);
+            const __mmask8 inside = _mm512_mask_cmp_pd_mask(lanes, r2, limitLanes, _CMP_LT_OQ);
+            const __mmask8 outside = lanes & ~inside;
+            // The row's own pairs in place (the front never passes what was read; a masked
+            // store writes no lane beyond them), the skin's to the copy.
+            const int insideCount = __builtin_popcount(inside);
+            const __mmask8 written = static_cast<__mmask8>((1u << insideCount) - 1);
+            _mm256_mask_storeu_epi32(index + nearCount, written, _mm256_maskz_compress_epi32(inside, j));
+            _mm512_mask_storeu_pd(distance2 + nearCount, written, _mm512_maskz_compress_pd(inside, r2));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(farIndex + farCount), _mm256_maskz_compress_epi32(outside, j));
+            _mm512_storeu_pd(farDistance + farCount, _mm512_maskz_compress_pd(outside, r2));
+            nearCount += static_cast<std::uint32_t>(insideCount);
+            farCount += static_cast<std::uint32_t>(__builtin_popcount(outside));
+        }
+        for (std::uint32_t k = 0; k < farCount; ++k) {
+            index[nearCount + k] = farIndex[k];
+            distance2[nearCount + k] = farDistance[k];
+        }
+        return nearCount;
+    }
+#endif
+
     std::vector<Block> blocks_;
     std::vector<Staging> staging_;  // one a thread (build)
     std::vector<std::uint32_t> first_;
-    std::vector<std::uint32_t> count_;
+    std::vector<std::uint32_t> count_;  // the pairs within the radius (first in the row)
+    std::vector<std::uint32_t> held_;   // all the pairs held: count_ and, with a skin, the skin's
+    bool skin_ = false;
     std::vector<std::uint32_t> rank_;  // position of each particle in the cell order (once)
     std::vector<std::size_t> blockPairs_;  // pairs stored in each block (last build)
     std::vector<RowRange> blockTouched_;  // the particles each block's pairs name: [first, last)

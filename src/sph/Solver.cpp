@@ -179,16 +179,9 @@ public:
             throw FatalError("surface tension with periodic boundaries is not implemented yet: "
                              "remove `periodic` from the domain or set surfaceTension { model none; }",
                              {(options.caseDir / "constant" / "surfaceProperties").string(), 0}, "surfaceTension");
-        // A skin (neighbourListSkin) only where every sweep over the list takes a pair's terms
-        // in proportion to its weight, so that the pairs the list keeps beyond the support
-        // (weight 0) add nothing: the continuity, momentum, density-diffusion, wall, kernel
-        // correction and summation sweeps do; the surface models (other kernels, counts of
-        // neighbours), particle shifting (counts) and the periodic ghosts (made anew each
-        // step) do not.
-        const char* skinRefused = halo_.active()        ? "periodic axes"
-                                  : surface_.active()    ? "surface tension or wetting"
-                                  : shifting_            ? "particle shifting"
-                                                         : nullptr;
+        // A skin (neighbourListSkin) except with periodic axes, whose ghosts are made anew
+        // at each step (search/PeriodicHalo.hpp).
+        const char* skinRefused = halo_.active() ? "periodic axes" : nullptr;
         listSkin_ = skinRefused ? Real(0) : Real(settings.scheme.neighbourListSkin * kernel_.support());
         listRadius_ = kernel_.support() + listSkin_;
         cells_.setBounds(lower - Vector::Constant(listRadius_), upper + Vector::Constant(listRadius_), listRadius_);
@@ -228,7 +221,7 @@ public:
         if (listSkin_ > 0)
             log_ << "Neighbour list: kept over steps (a Verlet list): searched within " << listRadius_
                  << " m (the support and a skin of " << settings.scheme.neighbourListSkin
-                 << " of it), its weights recomputed each step; searched again once a particle has moved "
+                 << " of it), each step its pairs within the support and their weights from the positions; searched again once a particle has moved "
                  << 0.5 * listSkin_ << " m, at each re-ordering (sortInterval " << settings.scheme.sortInterval
                  << ") and at each written time\n";
         else
@@ -373,8 +366,9 @@ private:
     // With a skin (listSkin_ > 0: a Verlet list, Verlet 1967, Phys. Rev. 159:98) the list
     // holds the pairs within the support and the skin at its last search, and is kept while
     // no particle has moved more than half the skin since (then no pair within the support
-    // can be missing); a kept list only gets its weights from the current positions
-    // (NeighbourList::refresh; 0 beyond the support). It is searched again at a re-ordering,
+    // can be missing); a kept list only sorts its pairs again into those within the support
+    // (which the sweeps read) and the others, with their weights from the current positions
+    // (NeighbourList::refresh). It is searched again at a re-ordering,
     // after particles were removed, and at the last evaluation of a step whose state is
     // written (listForWrite_): a run restarted from a written state then starts from the
     // list the uninterrupted run has, and matches it bit for bit.
@@ -401,9 +395,8 @@ private:
         // Searched once per evaluation, read by every sweep of it; each pair stored once
         // (the sweeps add its terms to both particles, search/PairSums.hpp); fixed walls
         // exchange nothing; ghosts get no row.
-        // Beyond the support the kernels' dW/dr is 0, so are the weights of the skin's pairs.
-        neighbours_.build(cells_, particles_.position, listRadius_, particles_.isFluid.data(),
-                          gradientWeight(kernel_), realCount_, PairStorage::once);
+        neighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
+                          gradientWeight(kernel_), realCount_, PairStorage::once, listSkin_);
         ++neighbourBuilds_;
         ++listSearches_;
         if (listSkin_ > 0) {

@@ -1,10 +1,10 @@
 // A Verlet list (NeighbourList::refresh; the solver's neighbourListSkin): a list searched
 // within the radius and a skin, after every particle moved by less than half the skin and
-// its weights were refreshed, gives every pair within the radius the weight a new search
-// gives it, and every other pair it holds the weight 0. In 2D and 3D, with the pair-once
-// storage the solver uses, walls ("inactive") among the particles, and the weight computed
-// by the same operations as a search (compared bit for bit). Moved by more than half the
-// skin, the kept list misses pairs: the test of the check is that it can fail.
+// the list was refreshed, counts in its rows exactly the pairs a new search finds within the
+// radius, with the weights it gives them (compared bit for bit), and still holds the skin's
+// pairs after them. In 2D and 3D, with the pair-once storage the solver uses and walls
+// ("inactive") among the particles. Moved by more than half the skin, the kept list misses
+// pairs: the test of the check is that it can fail.
 #include "search/NeighbourList.hpp"
 
 #include <gtest/gtest.h>
@@ -20,14 +20,13 @@ namespace {
 template <int Dim>
 using Vector = Eigen::Matrix<Real, Dim, 1>;
 
-// (lower index, higher index) -> weight of the pairs a list holds with a weight other than 0.
+// (lower index, higher index) -> weight of the pairs a list's rows count.
 template <int Dim>
 std::map<std::pair<std::uint32_t, std::uint32_t>, PairWeight> weightedPairs(const NeighbourList& list) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, PairWeight> pairs;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const NeighbourList::Neighbours row = list.of(i);
         for (std::uint32_t k = 0; k < row.count; ++k) {
-            if (row.weight[k] == PairWeight(0)) continue;
             const auto a = static_cast<std::uint32_t>(i), b = row.index[k];
             pairs[{std::min(a, b), std::max(a, b)}] = row.weight[k];
         }
@@ -49,15 +48,15 @@ std::size_t missingAfterMove(double move) {
         for (int d = 0; d < Dim; ++d) positions[i][d] = uniform(random);
         active[i] = positions[i][0] > 0.3 || i % 7 == 0;
     }
-    // A weight that is not 0 beyond the radius, so that the refresh's own 0 is what is tested.
+    // A weight that is not 0 beyond the radius: a pair counted beyond it would show.
     const auto weight = [](Real r) { return 1 / r + r * r; };
     CellList<Dim> skinCells(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius + skin, 2);
     skinCells.build(positions, active.data());
     NeighbourList kept;
-    kept.build(skinCells, positions, radius + skin, active.data(), weight, 0, PairStorage::once);
+    kept.build(skinCells, positions, radius, active.data(), weight, 0, PairStorage::once, skin);
     const std::size_t held = [&] {
         std::size_t pairs = 0;
-        for (std::size_t i = 0; i < n; ++i) pairs += kept.of(i).count;
+        for (std::size_t i = 0; i < n; ++i) pairs += kept.held(i);
         return pairs;
     }();
 
@@ -85,7 +84,7 @@ std::size_t missingAfterMove(double move) {
         }
         EXPECT_EQ(found->second, w) << "pair " << pair.first << ", " << pair.second;
     }
-    // Nothing beyond the radius keeps a weight, and the list still holds the skin's pairs.
+    // Nothing beyond the radius is counted, and the list still holds the skin's pairs.
     for (const auto& [pair, w] : refreshed) EXPECT_TRUE(expected.count(pair)) << "pair " << pair.first << ", " << pair.second;
     EXPECT_GT(held, refreshed.size());
     return missing;
