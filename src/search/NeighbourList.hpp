@@ -404,16 +404,16 @@ public:
                 if (staging.distance.size() < pairs) staging.grow(pairs);
                 Real* const distance = staging.distance.data();
                 std::uint32_t* const index = block.index.data();
+                // The distances of all the block's rows first: the vector loads of the sort
+                // below would otherwise wait for the scalar stores just before them (a
+                // store-to-load forwarding stall).
                 for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i) {
                     const Vector xi = x[i];
-                    const std::uint32_t first = first_[i], held = held_[i];
-#if MENISCUS_SEARCH_AVX512
-                    count_[i] = refreshRow<Dim>(xi, x, index + first, distance + first, held, radius2, staging);
-#else
-                    for (std::uint32_t k = first; k < first + held; ++k) distance[k] = (xi - x[index[k]]).squaredNorm();
-                    count_[i] = partitionRow(index + first, distance + first, held, radius2, staging);
-#endif
+                    for (std::uint32_t k = first_[i], last = first_[i] + held_[i]; k < last; ++k)
+                        distance[k] = (xi - x[index[k]]).squaredNorm();
                 }
+                for (std::size_t i = blockBegin(b), end = blockEnd(b); i < end; ++i)
+                    count_[i] = partitionRow(index + first_[i], distance + first_[i], held_[i], radius2, staging);
                 squareRootsInPlace(distance, static_cast<std::uint32_t>(pairs));
                 PairWeight* const w = block.weight.data();
                 for (std::size_t k = 0; k < pairs; ++k) distance[k] = weight(distance[k]);
@@ -547,6 +547,44 @@ private:
         }
     };
 
+#if MENISCUS_SEARCH_AVX512
+    // The pairs of a row with a squared distance below limit2 moved to its front (in their
+    // order), the others after them; returns how many are below. Eight at a time: those
+    // below compressed to the front in place (the front never passes what was read, and a
+    // masked store writes no lane beyond them), the others to a copy appended after them.
+    static std::uint32_t partitionRow(std::uint32_t* index, Real* distance2, std::uint32_t length, Real limit2,
+                                      Staging& staging) {
+        if (staging.skinIndex.size() < length + 8) {
+            staging.skinIndex.resize(length + 8);
+            staging.skinDistance.resize(length + 8);
+        }
+        std::uint32_t* const farIndex = staging.skinIndex.data();
+        Real* const farDistance = staging.skinDistance.data();
+        const __m512d limitLanes = _mm512_set1_pd(limit2);
+        std::uint32_t nearCount = 0, farCount = 0;
+        for (std::uint32_t k = 0; k < length; k += 8) {
+            const std::uint32_t left = length - k;
+            const __mmask8 lanes = left >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << left) - 1);
+            const __m256i j = _mm256_maskz_loadu_epi32(lanes, index + k);
+            const __m512d r2 = _mm512_maskz_loadu_pd(lanes, distance2 + k);
+            const __mmask8 inside = _mm512_mask_cmp_pd_mask(lanes, r2, limitLanes, _CMP_LT_OQ);
+            const __mmask8 outside = lanes & ~inside;
+            const int insideCount = __builtin_popcount(inside);
+            const __mmask8 written = static_cast<__mmask8>((1u << insideCount) - 1);
+            _mm256_mask_storeu_epi32(index + nearCount, written, _mm256_maskz_compress_epi32(inside, j));
+            _mm512_mask_storeu_pd(distance2 + nearCount, written, _mm512_maskz_compress_pd(inside, r2));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(farIndex + farCount), _mm256_maskz_compress_epi32(outside, j));
+            _mm512_storeu_pd(farDistance + farCount, _mm512_maskz_compress_pd(outside, r2));
+            nearCount += static_cast<std::uint32_t>(insideCount);
+            farCount += static_cast<std::uint32_t>(__builtin_popcount(outside));
+        }
+        for (std::uint32_t k = 0; k < farCount; ++k) {
+            index[nearCount + k] = farIndex[k];
+            distance2[nearCount + k] = farDistance[k];
+        }
+        return nearCount;
+    }
+#else
     // The pairs of a row with a squared distance below limit2 moved to its front (in their
     // order), the others to its back (in reverse order); returns how many are below. Without
     // a branch on the test (mispredicted: a skin's pairs are a few percent of a row's, the
@@ -575,59 +613,6 @@ private:
             back -= 1 - below;
         }
         return front;
-    }
-
-#if MENISCUS_SEARCH_AVX512
-    // refresh's row eight pairs at a time: x_j gathered, r^2 by the operations of the build's
-    // test (and so of the scalar loops), the pairs within the limit compressed to the front
-    // of the row, the others to a copy appended after them.
-    template <int Dim>
-    static std::uint32_t refreshRow(const Eigen::Matrix<Real, Dim, 1>& xi, const Eigen::Matrix<Real, Dim, 1>* x,
-                                    std::uint32_t* index, Real* distance2, std::uint32_t length, Real limit2,
-                                    Staging& staging) {
-        if (staging.skinIndex.size() < length + 8) {
-            staging.skinIndex.resize(length + 8);
-            staging.skinDistance.resize(length + 8);
-        }
-        std::uint32_t* const farIndex = staging.skinIndex.data();
-        Real* const farDistance = staging.skinDistance.data();
-        const Real* const base = x->data();
-        constexpr int nearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
-        __m512d centre[Dim];
-        for (int d = 0; d < Dim; ++d) centre[d] = _mm512_set1_pd(xi[d]);
-        const __m512d limitLanes = _mm512_set1_pd(limit2);
-        std::uint32_t nearCount = 0, farCount = 0;
-        for (std::uint32_t k = 0; k < length; k += 8) {
-            const std::uint32_t left = length - k;
-            const __mmask8 lanes = left >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << left) - 1);
-            const __m256i j = _mm256_maskz_loadu_epi32(lanes, index + k);
-            const __m256i offset = _mm256_mullo_epi32(j, _mm256_set1_epi32(Dim));  // doubles from x[0][0]
-            __m512d difference[Dim];
-            for (int d = 0; d < Dim; ++d)
-                difference[d] = _mm512_maskz_sub_round_pd(
-                    0xFF, centre[d], _mm512_mask_i32gather_pd(_mm512_setzero_pd(), lanes, offset, base + d, 8), nearest);
-            __m512d r2 = _mm512_maskz_add_round_pd(
-                0xFF, _mm512_maskz_mul_round_pd(0xFF, difference[0], difference[0], nearest),
-                _mm512_maskz_mul_round_pd(0xFF, difference[1], difference[1], nearest), nearest);
-            if constexpr (Dim == 3) r2 = _mm512_fmadd_pd(difference[2], difference[2], r2);
-            const __mmask8 inside = _mm512_mask_cmp_pd_mask(lanes, r2, limitLanes, _CMP_LT_OQ);
-            const __mmask8 outside = lanes & ~inside;
-            // The row's own pairs in place (the front never passes what was read; a masked
-            // store writes no lane beyond them), the skin's to the copy.
-            const int insideCount = __builtin_popcount(inside);
-            const __mmask8 written = static_cast<__mmask8>((1u << insideCount) - 1);
-            _mm256_mask_storeu_epi32(index + nearCount, written, _mm256_maskz_compress_epi32(inside, j));
-            _mm512_mask_storeu_pd(distance2 + nearCount, written, _mm512_maskz_compress_pd(inside, r2));
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(farIndex + farCount), _mm256_maskz_compress_epi32(outside, j));
-            _mm512_storeu_pd(farDistance + farCount, _mm512_maskz_compress_pd(outside, r2));
-            nearCount += static_cast<std::uint32_t>(insideCount);
-            farCount += static_cast<std::uint32_t>(__builtin_popcount(outside));
-        }
-        for (std::uint32_t k = 0; k < farCount; ++k) {
-            index[nearCount + k] = farIndex[k];
-            distance2[nearCount + k] = farDistance[k];
-        }
-        return nearCount;
     }
 #endif
 
