@@ -340,7 +340,7 @@ public:
         phaseTimes_.print(log_, wall);
         if (listSkin_ > 0)
             log_ << "Neighbour list: " << listSearches_ << " searches and " << listRefreshes_
-                 << " refreshes of the weights (skin " << settings_.scheme.neighbourListSkin << " of the support)\n";
+                 << " refreshes (skin " << settings_.scheme.neighbourListSkin << " of the support)\n";
         if (removedParticles_ > 0)
             log_ << "Particles removed outside the domain: " << removedParticles_ << " (the first at time "
                  << firstRemovalTime_ << "); " << realCount_ << " left\n";

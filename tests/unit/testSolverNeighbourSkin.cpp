@@ -47,10 +47,10 @@ void compare(const SmallDamBreakScheme& scheme, const std::string& label) {
     const Run standard = runWithSkin(label + "Skin", scheme, "");
     const Run wide = runWithSkin(label + "WideSkin", scheme, "0.3");
     EXPECT_NE(none.log.find("Neighbour list: searched every step"), std::string::npos) << none.log;
-    EXPECT_EQ(none.log.find("refreshes of the weights"), std::string::npos) << none.log;
+    EXPECT_EQ(none.log.find(" refreshes (skin "), std::string::npos) << none.log;
     for (const Run* run : {&standard, &wide}) {
         EXPECT_NE(run->log.find("Neighbour list: kept over steps"), std::string::npos) << run->log;
-        EXPECT_NE(run->log.find(" refreshes of the weights"), std::string::npos) << run->log;
+        EXPECT_NE(run->log.find(" refreshes (skin "), std::string::npos) << run->log;
         ASSERT_EQ(run->state.size(), none.state.size());
         const test::Difference d = test::largestDifference(none.state, run->state);
         std::cout << "[ measured ] " << label << (run == &wide ? ", skin 0.3" : ", skin 0.05")

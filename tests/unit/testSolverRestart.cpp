@@ -135,7 +135,7 @@ TEST(SolverRestart, IsBitExactWithTheTutorialScheme) {
     expectBitExact(runs);
     // With the default skin the list is kept over steps, and searched again for each written
     // state (Solver.cpp, rebuildNeighbours), which is what keeps the restart exact.
-    EXPECT_NE(runs.uninterruptedLog.find(" refreshes of the weights (skin 0.05"), std::string::npos)
+    EXPECT_NE(runs.uninterruptedLog.find(" refreshes (skin 0.05"), std::string::npos)
         << runs.uninterruptedLog;
     EXPECT_FALSE(runs.uninterrupted.acceleration.empty()) << "the symplectic scheme writes dUdt";
 }
