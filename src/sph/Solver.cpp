@@ -378,6 +378,8 @@ private:
         const bool reorder = stateStep >= 0 && stateStep % settings_.scheme.sortInterval == 0;
         if (listSkin_ > 0 && !listStale_ && !reorder && !(stateStep >= 0 && listForWrite_) && withinSkin()) {
             neighbours_.refresh(particles_.position, kernel_.support(), gradientWeight(kernel_));
+            if (surface_.needsBothSidesList())
+                bothSidesNeighbours_.refresh(particles_.position, kernel_.support(), gradientWeight(kernel_));
             ++neighbourBuilds_;
             ++listRefreshes_;
             return;
@@ -410,7 +412,7 @@ private:
         // every pair (doc/design-decisions.md), built only for them; the others run over this one.
         if (surface_.needsBothSidesList())
             bothSidesNeighbours_.build(cells_, particles_.position, kernel_.support(), particles_.isFluid.data(),
-                                       gradientWeight(kernel_), realCount_, PairStorage::bothSides);
+                                       gradientWeight(kernel_), realCount_, PairStorage::bothSides, listSkin_);
     }
 
     // Whether no particle has moved more than half the skin since the list's search.
