@@ -538,7 +538,7 @@ private:
         std::vector<Real> distance;
         std::vector<std::uint32_t> rowIndex;  // a row's copy (partitionRow)
         std::vector<Real> rowDistance;
-        std::vector<std::uint32_t> skinIndex;  // a row's pairs beyond the support (build, AVX-512)
+        std::vector<std::uint32_t> skinIndex;  // a row's pairs beyond the support (AVX-512: build, partitionRow)
         std::vector<Real> skinDistance;
         void grow(std::size_t atLeast) {
             const std::size_t size = std::max(atLeast, 2 * index.size());
