@@ -206,7 +206,7 @@ struct Scene {
     }
 
     // A Verlet list with a skin of `percent` of the support (NeighbourList::refresh; the
-    // solver's searchSkin): its own cells (half of the widened radius), the list, and the
+    // solver's neighbourListSkin): its own cells (half of the widened radius), the list, and the
     // sweeps' largest difference from the solver's list without a skin (onceList) after a
     // refresh, relative to the largest value.
     struct SkinList {
@@ -537,8 +537,8 @@ void registerScene(const SceneSpec& spec) {
         for (auto _ : state) s.buildOnceList();
     });
     // The solver's sweeps (each pair once), and a Verlet list's work (NeighbourList::refresh) with
-    // skins of 10% and 20% of the support: the rebuild (cells and list), the refresh of every
-    // step, and the solver's sweeps over it (the pairs beyond the support included).
+    // skins of 5%, 10% and 20% of the support: the search (cells and list), the refresh of every
+    // step, and the solver's sweeps over the refreshed list (the pairs within the support).
     add("DensitySweep_Once", [](benchmark::State& state, S& s) {
         s.buildOnceList();
         for (auto _ : state) s.densityFrom(s.onceList);

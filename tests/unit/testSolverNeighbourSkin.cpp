@@ -30,16 +30,21 @@ struct CaseRun {
     std::string log;
 };
 
+// Generates and runs a written case; its log and the state written at `time`.
+CaseRun generateAndRun(TemporaryCase& written, const std::string& time) {
+    CaseRun run;
+    EXPECT_EQ(written.run("meniscusGen"), 0) << written.err;
+    EXPECT_EQ(written.run("meniscus"), 0) << written.out << written.err;
+    run.log = written.out;
+    run.state = readTimeDirectory(written.dir() / time, readDomainFile(written.dir() / "constant" / "domain"));
+    return run;
+}
+
 CaseRun runWithSkin(const std::string& name, SmallDamBreakScheme scheme, const std::string& skin) {
     scheme.neighbourListSkin = skin;
     TemporaryCase damBreak(name);
     test::writeSmallDamBreak(damBreak, 0.1, scheme);
-    CaseRun run;
-    EXPECT_EQ(damBreak.run("meniscusGen"), 0) << damBreak.err;
-    EXPECT_EQ(damBreak.run("meniscus"), 0) << damBreak.out << damBreak.err;
-    run.log = damBreak.out;
-    run.state = readTimeDirectory(damBreak.dir() / "0.1", readDomainFile(damBreak.dir() / "constant" / "domain"));
-    return run;
+    return generateAndRun(damBreak, "0.1");
 }
 
 void compare(const SmallDamBreakScheme& scheme, const std::string& label) {
@@ -98,12 +103,7 @@ regions
 }
 initialPressure none;
 )");
-    CaseRun run;
-    EXPECT_EQ(drop.run("meniscusGen"), 0) << drop.err;
-    EXPECT_EQ(drop.run("meniscus"), 0) << drop.out << drop.err;
-    run.log = drop.out;
-    run.state = readTimeDirectory(drop.dir() / "0.002", readDomainFile(drop.dir() / "constant" / "domain"));
-    return run;
+    return generateAndRun(drop, "0.002");
 }
 
 TEST(SolverNeighbourSkin, GivesTheRunOfASearchEveryStepWithTheSymplecticScheme) { compare(tutorialScheme, "symplectic"); }
